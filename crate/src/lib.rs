@@ -1,0 +1,20 @@
+//! PUMA Lab: a PUMA 560 operational-space control and singularity lab.
+//!
+//! The pure core (`math`, `model`, `scene`) knows nothing of the browser; `api` (the JavaScript surface),
+//! `render` (wgpu) and `web` (the page) are the edges and depend on it, never the other way round.
+
+pub mod api;
+pub mod camera;
+pub mod error;
+pub mod math;
+pub mod model;
+pub mod scene;
+
+#[cfg(target_arch = "wasm32")]
+pub mod render;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use math::{Jacobian, Joints, MassMatrix, Transform, Vec3};
+pub use model::kinematics::Kinematics;
+pub use model::singularity::SingularityFunctions;

@@ -1,0 +1,139 @@
+//! Rigid-body dynamics of the PUMA 560, τ = A(q) q̈ + b(q, q̇) + G(q) (AKB 1986 inertial data).
+//!
+//! Two independent algorithms: the recursive Newton–Euler algorithm (RNEA, Craig's outward/inward
+//! recursions for modified-DH frames) gives inverse dynamics, b and G; the composite-rigid-body algorithm
+//! (CRBA, Walker & Orin 1982) gives A. The tests check each against the other and against energy identities.
+
+use super::kinematics::Kinematics;
+use super::puma560::{DOF, GRAVITY, INERTIA, MASS, ROTOR_INERTIA, com_in_link};
+use crate::math::{Joints, MassMatrix, Mat3, Vec3};
+
+/// Link `i`'s inertia about its COM, in its own frame axes [kg·m²].
+fn inertia_in_link(i: usize) -> Mat3 {
+    Mat3::from_diagonal(&Vec3::from(INERTIA[i]))
+}
+
+/// Whether an inverse-dynamics pass includes gravity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Gravity {
+    /// Gravity 9.81 m/s² along −z0.
+    On,
+    /// No gravity (for b alone, or A's columns).
+    Off,
+}
+
+/// Recursive Newton–Euler inverse dynamics: the torques [N·m] that give accelerations `qdd` at rates `qd`.
+///
+/// With `Gravity::On` this is A q̈ + b + G; with q̈ = 0 it is b + G in one pass.
+pub fn inverse_dynamics(kin: &Kinematics, qd: &Joints, qdd: &Joints, gravity: Gravity) -> Joints {
+    let z = Vec3::z();
+    // Outward recursion, each quantity in its own link's frame. Gravity enters as an upward acceleration
+    // of the base, so every link "feels" it without a separate term.
+    let mut omega = Vec3::zeros();
+    let mut omega_dot = Vec3::zeros();
+    let mut v_dot = match gravity {
+        Gravity::On => Vec3::new(0.0, 0.0, GRAVITY),
+        Gravity::Off => Vec3::zeros(),
+    };
+    let mut force = [Vec3::zeros(); DOF];
+    let mut moment = [Vec3::zeros(); DOF];
+    for i in 0..DOF {
+        let parent_from_link = &kin.parent_from_link[i];
+        let link_from_parent = parent_from_link.rotation.transpose();
+        let p = &parent_from_link.translation;
+        let omega_parent_in_link = link_from_parent * omega;
+        let v_dot_link = link_from_parent * (omega_dot.cross(p) + omega.cross(&omega.cross(p)) + v_dot);
+        omega_dot = link_from_parent * omega_dot + omega_parent_in_link.cross(&(z * qd[i])) + z * qdd[i];
+        omega = omega_parent_in_link + z * qd[i];
+        v_dot = v_dot_link;
+        let c = com_in_link(i);
+        let v_dot_com = omega_dot.cross(&c) + omega.cross(&omega.cross(&c)) + v_dot;
+        let inertia = inertia_in_link(i);
+        force[i] = MASS[i] * v_dot_com;
+        moment[i] = inertia * omega_dot + omega.cross(&(inertia * omega));
+    }
+    // Inward recursion: the force f and moment n that link i−1 exerts on link i, in frame i.
+    let mut tau = Joints::zeros();
+    let mut f = Vec3::zeros();
+    let mut n = Vec3::zeros();
+    for i in (0..DOF).rev() {
+        let (f_child, n_child) = if i + 1 < DOF {
+            let link_from_child = &kin.parent_from_link[i + 1];
+            let f_child = link_from_child.rotation * f;
+            (f_child, link_from_child.rotation * n + link_from_child.translation.cross(&f_child))
+        } else {
+            (Vec3::zeros(), Vec3::zeros())
+        };
+        f = f_child + force[i];
+        n = moment[i] + n_child + com_in_link(i).cross(&force[i]);
+        tau[i] = n.z;
+    }
+    tau
+}
+
+/// G(q): the torques that hold q still against gravity [N·m].
+pub fn gravity_torque(kin: &Kinematics) -> Joints {
+    inverse_dynamics(kin, &Joints::zeros(), &Joints::zeros(), Gravity::On)
+}
+
+/// b(q, q̇) = C(q, q̇) q̇: the Coriolis and centrifugal torques [N·m].
+pub fn coriolis_torque(kin: &Kinematics, qd: &Joints) -> Joints {
+    inverse_dynamics(kin, qd, &Joints::zeros(), Gravity::Off)
+}
+
+/// b(q, q̇) + G(q) in one RNEA pass [N·m].
+pub fn coriolis_and_gravity(kin: &Kinematics, qd: &Joints) -> Joints {
+    inverse_dynamics(kin, qd, &Joints::zeros(), Gravity::On)
+}
+
+/// A(q) without rotor inertia, by the composite-rigid-body algorithm [kg·m²].
+///
+/// Everything is expressed in the base frame about the base origin O. The composite of links j..6 has
+/// mass M, first moment h = Σ m c and rotational inertia I_O about O. A unit acceleration of joint j alone
+/// (ω̇ = z_j, v̇_O = o_j × z_j, from rest) needs the spatial force f = M v̇_O + ω̇ × h,
+/// n_O = h × v̇_O + I_O ω̇, and A_ij = z_i · (n_O − o_i × f) for every i ≤ j.
+pub fn mass_matrix(kin: &Kinematics) -> MassMatrix {
+    let mut a = MassMatrix::zeros();
+    let mut mass = 0.0;
+    let mut first_moment = Vec3::zeros();
+    let mut inertia_about_origin = Mat3::zeros();
+    for j in (0..DOF).rev() {
+        let base_from_link = &kin.base_from_link[j];
+        let c = base_from_link.apply(&com_in_link(j));
+        let rotation = &base_from_link.rotation;
+        mass += MASS[j];
+        first_moment += MASS[j] * c;
+        inertia_about_origin += rotation * inertia_in_link(j) * rotation.transpose()
+            + MASS[j] * (Mat3::identity() * c.norm_squared() - c * c.transpose());
+
+        let z_j = kin.z_in_base(j);
+        let v_dot_origin = kin.origin_in_base(j).cross(&z_j);
+        let f = mass * v_dot_origin + z_j.cross(&first_moment);
+        let n_origin = first_moment.cross(&v_dot_origin) + inertia_about_origin * z_j;
+        for i in 0..=j {
+            let value = kin.z_in_base(i).dot(&(n_origin - kin.origin_in_base(i).cross(&f)));
+            a[(i, j)] = value;
+            a[(j, i)] = value;
+        }
+    }
+    a
+}
+
+/// A(q) with the reflected rotor inertia G²·Jm added to its diagonal [kg·m²] (model document).
+pub fn mass_matrix_with_rotors(kin: &Kinematics) -> MassMatrix {
+    let mut a = mass_matrix(kin);
+    for i in 0..DOF {
+        a[(i, i)] += ROTOR_INERTIA[i];
+    }
+    a
+}
+
+/// The total kinetic energy ½ q̇ᵀ A q̇ [J] (without rotors).
+pub fn kinetic_energy(kin: &Kinematics, qd: &Joints) -> f64 {
+    0.5 * qd.dot(&(mass_matrix(kin) * qd))
+}
+
+/// The gravitational potential energy Σ m g z_com [J], zero at the base frame's height.
+pub fn potential_energy(kin: &Kinematics) -> f64 {
+    (0..DOF).map(|i| MASS[i] * GRAVITY * kin.base_from_link[i].apply(&com_in_link(i)).z).sum()
+}

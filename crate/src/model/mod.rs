@@ -1,0 +1,6 @@
+//! The PUMA 560 model: constants, kinematics, dynamics and singularity functions.
+
+pub mod dynamics;
+pub mod kinematics;
+pub mod puma560;
+pub mod singularity;

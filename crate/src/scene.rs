@@ -1,0 +1,197 @@
+//! The abstract scene: what to draw for the arm at one configuration, built from the model alone.
+//!
+//! Like MuJoCo's `mjv_updateScene`, this is pure data (solids and coloured line segments in the base
+//! frame); the renderer only turns it into GPU buffers. Sizes are proportioned from the model's lengths.
+
+use crate::math::{Mat3, Transform, Vec3};
+use crate::model::kinematics::Kinematics;
+use crate::model::puma560::{D2, D3};
+
+/// Height of the floor below the base frame's origin (the PUMA 560 pedestal's shoulder height) [m].
+pub const FLOOR_HEIGHT: f64 = -0.6604;
+
+/// An RGB colour, components in 0..1 (linear).
+pub type Color = [f32; 3];
+
+/// The arm's body colour (the PUMA's cream).
+pub const BODY: Color = [0.82, 0.78, 0.68];
+/// The colour of joint housings.
+pub const HOUSING: Color = [0.30, 0.32, 0.36];
+/// The colour of the flange and tool.
+pub const FLANGE: Color = [0.55, 0.57, 0.60];
+
+/// A solid cylinder of `radius`, running from the origin of `base_from_solid` along its +z for `length`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cylinder {
+    /// The cylinder's frame in the base frame.
+    pub base_from_solid: Transform,
+    /// Radius [m].
+    pub radius: f64,
+    /// Length along the solid's z [m].
+    pub length: f64,
+    /// Surface colour.
+    pub color: Color,
+}
+
+impl Cylinder {
+    /// A cylinder from point `from` to point `to` (base frame) of `radius`.
+    pub fn between(from: Vec3, to: Vec3, radius: f64, color: Color) -> Self {
+        let axis = to - from;
+        let length = axis.norm();
+        Self {
+            base_from_solid: Transform { rotation: frame_with_z(&axis), translation: from },
+            radius,
+            length,
+            color,
+        }
+    }
+
+    /// A cylinder of `length` centred on `center` along the unit direction `axis`.
+    pub fn centered(center: Vec3, axis: Vec3, length: f64, radius: f64, color: Color) -> Self {
+        let half = axis.normalize() * (0.5 * length);
+        Self::between(center - half, center + half, radius, color)
+    }
+
+    /// Where the cylinder's axis starts, in the base frame [m].
+    pub fn start(&self) -> Vec3 {
+        self.base_from_solid.translation
+    }
+
+    /// Where the cylinder's axis ends, in the base frame [m].
+    pub fn end(&self) -> Vec3 {
+        self.base_from_solid.apply(&Vec3::new(0.0, 0.0, self.length))
+    }
+}
+
+/// A rotation whose third column is along `z` (any non-zero vector); the other two complete it.
+fn frame_with_z(z: &Vec3) -> Mat3 {
+    let z = z.try_normalize(1e-12).unwrap_or_else(Vec3::z);
+    let helper = if z.x.abs() < 0.9 { Vec3::x() } else { Vec3::y() };
+    let x = helper.cross(&z).normalize();
+    let y = z.cross(&x);
+    Mat3::from_columns(&[x, y, z])
+}
+
+/// A line segment in the base frame, for grids, frames and overlays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// Start point in the base frame [m].
+    pub from: Vec3,
+    /// End point in the base frame [m].
+    pub to: Vec3,
+    /// Colour.
+    pub color: Color,
+}
+
+/// The arm's links as solids, from the pedestal to the flange, in drawing order.
+///
+/// The chain solids (`upper arm`, `forearm`, `wrist`, `flange`) are segments between consecutive joint
+/// points, so each ends exactly where the next begins.
+#[derive(Clone, Copy, Debug)]
+pub struct ArmSolids {
+    /// Fixed pedestal from the floor to under the waist.
+    pub pedestal: Cylinder,
+    /// The waist (link 1) turning about z1.
+    pub waist: Cylinder,
+    /// The shoulder housing on the joint-2 axis.
+    pub shoulder: Cylinder,
+    /// The upper arm (link 2), from the shoulder axis to the elbow (frame 3's origin).
+    pub upper_arm: Cylinder,
+    /// The elbow housing on the joint-3 axis.
+    pub elbow: Cylinder,
+    /// The forearm (link 3), from the elbow to the wrist centre.
+    pub forearm: Cylinder,
+    /// The wrist (links 4–5) around the wrist centre, on the joint-5 axis.
+    pub wrist: Cylinder,
+    /// The flange (link 6), from the wrist centre to the flange.
+    pub flange: Cylinder,
+}
+
+impl ArmSolids {
+    /// The solids at the configuration `kin`.
+    pub fn new(kin: &Kinematics) -> Self {
+        let o2 = kin.origin_in_base(1);
+        let z2 = kin.z_in_base(1);
+        let o3 = kin.origin_in_base(2);
+        let wrist = kin.p_wrist_in_base();
+        let flange = kin.base_from_flange().translation;
+        // The upper arm lies in the plane of the elbow, d3 along z2 from the shoulder frame's origin.
+        let shoulder_point = o2 + z2 * D3;
+        Self {
+            pedestal: Cylinder::between(
+                Vec3::new(0.0, 0.0, FLOOR_HEIGHT),
+                Vec3::new(0.0, 0.0, -0.16),
+                0.10,
+                BODY,
+            ),
+            waist: Cylinder::between(Vec3::new(0.0, 0.0, -0.16), Vec3::new(0.0, 0.0, 0.09), 0.095, HOUSING),
+            shoulder: Cylinder::between(o2 - z2 * (D2 + 0.02), o2 + z2 * 0.02, 0.085, BODY),
+            upper_arm: Cylinder::between(shoulder_point, o3, 0.06, BODY),
+            elbow: Cylinder::centered(o3, kin.z_in_base(2), 0.13, 0.065, HOUSING),
+            forearm: Cylinder::between(o3, wrist, 0.045, BODY),
+            wrist: Cylinder::centered(wrist, kin.z_in_base(4), 0.085, 0.04, HOUSING),
+            flange: Cylinder::between(wrist, flange, 0.03, FLANGE),
+        }
+    }
+
+    /// All solids in drawing order.
+    pub fn all(&self) -> [Cylinder; 8] {
+        [
+            self.pedestal,
+            self.waist,
+            self.shoulder,
+            self.upper_arm,
+            self.elbow,
+            self.forearm,
+            self.wrist,
+            self.flange,
+        ]
+    }
+}
+
+/// The colours of a frame's x, y and z axes (red, green, blue).
+pub const AXIS_COLORS: [Color; 3] = [[0.9, 0.2, 0.2], [0.2, 0.8, 0.3], [0.25, 0.45, 1.0]];
+
+/// The three axes of `frame` as lines of `length` [m], coloured x red, y green, z blue.
+pub fn frame_axes(frame: &Transform, length: f64) -> [Line; 3] {
+    core::array::from_fn(|i| Line {
+        from: frame.translation,
+        to: frame.translation + frame.axis(i) * length,
+        color: AXIS_COLORS[i],
+    })
+}
+
+/// The floor grid: `2n + 1` lines each way at `spacing` [m] on the floor plane, centred under the base.
+pub fn floor_grid(n: i32, spacing: f64) -> impl Iterator<Item = Line> {
+    let half = f64::from(n) * spacing;
+    let color = [0.05, 0.06, 0.075];
+    (-n..=n).flat_map(move |k| {
+        let t = f64::from(k) * spacing;
+        [
+            Line { from: Vec3::new(t, -half, FLOOR_HEIGHT), to: Vec3::new(t, half, FLOOR_HEIGHT), color },
+            Line { from: Vec3::new(-half, t, FLOOR_HEIGHT), to: Vec3::new(half, t, FLOOR_HEIGHT), color },
+        ]
+    })
+}
+
+/// Everything drawn in one frame, in the base frame. The vectors are cleared and refilled each frame,
+/// so after the first frame building a scene allocates nothing.
+#[derive(Clone, Debug, Default)]
+pub struct Scene {
+    /// Lit solids.
+    pub solids: Vec<Cylinder>,
+    /// Coloured line segments.
+    pub lines: Vec<Line>,
+}
+
+impl Scene {
+    /// Refills the scene for the arm at `kin`: the arm, the floor grid, the base and wrist frames.
+    pub fn build(&mut self, kin: &Kinematics) {
+        self.solids.clear();
+        self.lines.clear();
+        self.solids.extend(ArmSolids::new(kin).all());
+        self.lines.extend(floor_grid(10, 0.1));
+        self.lines.extend(frame_axes(&Transform::identity(), 0.25));
+        self.lines.extend(frame_axes(&kin.base_from_link[5], 0.15));
+    }
+}

@@ -1,0 +1,91 @@
+// Shared browser-test harness: the lab's own server (`cargo xtask serve --no-build --port 0`) and
+// Debian's Chromium through playwright-core. Both stop when the test file ends.
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+export const root = path.resolve(here, '../..');
+export const artifacts = path.join(root, 'tests/artifacts');
+fs.mkdirSync(artifacts, { recursive: true });
+
+/** Starts the lab's server on a free loopback port; resolves to { url, stop }. */
+export function startServer() {
+  const xtask = process.env.PUMA_LAB_XTASK;
+  const [cmd, args] = xtask
+    ? [xtask, ['serve', '--no-build', '--port', '0']]
+    : ['cargo', ['run', '--quiet', '--package', 'xtask', '--', 'serve', '--no-build', '--port', '0']];
+  const child = spawn(cmd, args, { cwd: root, stdio: ['ignore', 'pipe', 'inherit'] });
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => { child.kill(); reject(new Error('server did not start in 60 s')); }, 60_000);
+    let seen = '';
+    child.stdout.on('data', (chunk) => {
+      seen += chunk;
+      const match = seen.match(/http:\/\/127\.0\.0\.1:\d+\//);
+      if (match) {
+        clearTimeout(timer);
+        resolve({ url: match[0], stop: () => child.kill() });
+      }
+    });
+    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`server exited with ${code}: ${seen}`)); });
+  });
+}
+
+/** Chromium flags that work as root on these machines without reaching the internet (TOOLCHAIN.md). */
+const FLAGS = ['--no-sandbox', '--no-first-run', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--disable-quic'];
+
+/** Launches Debian's Chromium (headless unless told otherwise). */
+export function launch({ headless = true, extraArgs = [] } = {}) {
+  return chromium.launch({
+    executablePath: process.env.PUMA_LAB_CHROMIUM || '/usr/bin/chromium',
+    headless,
+    args: [...FLAGS, ...extraArgs],
+  });
+}
+
+/** Opens the lab page, collects page errors, and waits until the first frame is drawn. */
+export async function openLab(browser, url, { width = 1280, height = 800, scale = 1 } = {}) {
+  const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: scale });
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(String(error)));
+  page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  await page.goto(url);
+  await page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 60_000 });
+  return { page, errors };
+}
+
+/** Takes a screenshot, saves it under tests/artifacts/NAME.png, and decodes it. */
+export async function screenshot(page, name) {
+  const bytes = await page.screenshot();
+  fs.writeFileSync(path.join(artifacts, `${name}.png`), bytes);
+  return PNG.sync.read(bytes);
+}
+
+/** The pixel [r, g, b] at (x, y) of a decoded PNG. */
+export function pixel(png, x, y) {
+  const i = (png.width * Math.round(y) + Math.round(x)) * 4;
+  return [png.data[i], png.data[i + 1], png.data[i + 2]];
+}
+
+/** Whether a pixel is clearly not the dark background (the arm is cream and grey, the background near black). */
+export const isLit = ([r, g, b]) => Math.max(r, g, b) > 90;
+
+/** The fraction of lit pixels in a square of half-size `half` around (x, y). */
+export function litFraction(png, x, y, half = 3) {
+  let lit = 0;
+  let all = 0;
+  for (let dy = -half; dy <= half; dy++) {
+    for (let dx = -half; dx <= half; dx++) {
+      const px = x + dx;
+      const py = y + dy;
+      if (px < 0 || py < 0 || px >= png.width || py >= png.height) continue;
+      all++;
+      if (isLit(pixel(png, px, py))) lit++;
+    }
+  }
+  return all ? lit / all : 0;
+}

@@ -1,0 +1,68 @@
+// The first page in headless Chromium (WebGL2 through SwiftShader): it becomes ready, reports its
+// backend, and the screenshot shows the arm where the camera projects its links.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launch, openLab, screenshot, litFraction, isLit, pixel } from './harness.mjs';
+
+let server;
+let browser;
+
+before(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+after(async () => {
+  await browser?.close();
+  server?.stop();
+});
+
+test('the page becomes ready on WebGL2 and draws the arm', async () => {
+  const { page, errors } = await openLab(browser, server.url);
+  const backend = await page.evaluate(() => window.labView.backend);
+  assert.equal(backend, 'webgl2', `headless Chromium should fall back to WebGL2, got ${backend}`);
+  // Let a few frames through, then look at what a person sees.
+  await page.waitForTimeout(300);
+  const png = await screenshot(page, 'page-webgl2');
+  const points = await page.evaluate(() => window.labView.view.linkPoints());
+  assert.equal(points.length, 8, 'eight link solids are projected');
+  const names = ['pedestal', 'waist', 'shoulder', 'upper arm', 'elbow', 'forearm', 'wrist', 'flange'];
+  const canvasBox = await page.locator('#view').boundingBox();
+  for (let i = 0; i < points.length; i++) {
+    const [x, y] = [points[i][0] + canvasBox.x, points[i][1] + canvasBox.y];
+    const fraction = litFraction(png, x, y, 2);
+    assert.ok(fraction >= 0.6, `${names[i]} at (${x.toFixed(0)}, ${y.toFixed(0)}): ${(fraction * 100).toFixed(0)} % lit pixels, pixel ${pixel(png, x, y)}`);
+  }
+  // Not just "not blank": the arm covers a plausible share of the canvas, the corners are background.
+  let lit = 0;
+  for (let y = Math.ceil(canvasBox.y); y < canvasBox.y + canvasBox.height; y += 2) {
+    for (let x = 0; x < png.width; x += 2) if (isLit(pixel(png, x, y))) lit++;
+  }
+  const share = lit / ((canvasBox.height / 2) * (png.width / 2));
+  assert.ok(share > 0.01 && share < 0.5, `lit share of the canvas ${(share * 100).toFixed(1)} %`);
+  assert.ok(!isLit(pixel(png, canvasBox.x + 5, canvasBox.y + 5)), 'top-left corner is background');
+  assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+});
+
+test('the drawing buffer follows the canvas size and devicePixelRatio 2', async () => {
+  const { page, errors } = await openLab(browser, server.url, { width: 900, height: 700, scale: 2 });
+  await page.waitForTimeout(200);
+  const size = await page.evaluate(() => {
+    const c = document.getElementById('view');
+    return { width: c.width, height: c.height, cssWidth: c.clientWidth, cssHeight: c.clientHeight };
+  });
+  assert.equal(size.width, size.cssWidth * 2, `buffer width ${size.width} for CSS ${size.cssWidth} at dpr 2`);
+  assert.equal(size.height, size.cssHeight * 2, `buffer height ${size.height} for CSS ${size.cssHeight} at dpr 2`);
+  const png = await screenshot(page, 'page-webgl2-dpr2');
+  const box = await page.locator('#view').boundingBox();
+  const points = await page.evaluate(() => window.labView.view.linkPoints());
+  const [x, y] = points[5]; // the forearm
+  const fraction = litFraction(png, (x + box.x) * 2, (y + box.y) * 2, 3);
+  assert.ok(fraction >= 0.6, `forearm at dpr 2: ${(fraction * 100).toFixed(0)} % lit`);
+  await page.setViewportSize({ width: 700, height: 600 });
+  await page.waitForTimeout(300);
+  const resized = await page.evaluate(() => document.getElementById('view').width);
+  const cssWidth = await page.evaluate(() => document.getElementById('view').clientWidth);
+  assert.equal(resized, cssWidth * 2, `after resize: buffer ${resized} for CSS ${cssWidth}`);
+  assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+});

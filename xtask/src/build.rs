@@ -1,0 +1,70 @@
+//! `cargo xtask build`: the release wasm module, wasm-bindgen's JS glue and wasm-opt, into web/pkg/.
+
+use crate::root;
+use crate::setup::{self, run};
+use flate2::Compression;
+use flate2::write::GzEncoder;
+use std::io::Write;
+use std::path::Path;
+use std::process::Command;
+
+fn gzip_len(bytes: &[u8]) -> usize {
+    let mut encoder = GzEncoder::new(Vec::new(), Compression::best());
+    encoder.write_all(bytes).expect("writing to memory");
+    encoder.finish().expect("writing to memory").len()
+}
+
+fn size_of(path: &Path) -> Result<(usize, usize), String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok((bytes.len(), gzip_len(&bytes)))
+}
+
+/// Builds web/pkg/ and prints its size.
+pub fn build() -> Result<(), String> {
+    setup::wasm_target()?;
+    setup::wasm_bindgen_cli()?;
+    let wasm_opt = setup::wasm_opt()?;
+    let root = root();
+    println!("xtask: building the crate for wasm32 (release)");
+    run(Command::new("cargo")
+        .args(["build", "--package", "puma-lab", "--lib", "--release", "--target", "wasm32-unknown-unknown"])
+        .current_dir(&root))?;
+    let pkg = root.join("web/pkg");
+    std::fs::create_dir_all(&pkg).map_err(|e| format!("{}: {e}", pkg.display()))?;
+    let input = root.join("target/wasm32-unknown-unknown/release/puma_lab.wasm");
+    run(Command::new(setup::cargo_bin().join("wasm-bindgen"))
+        .args(["--target", "web", "--out-name", "puma_lab", "--out-dir"])
+        .arg(&pkg)
+        .arg(&input))?;
+    let wasm = pkg.join("puma_lab_bg.wasm");
+    // The features Rust 1.95 enables by default for wasm32-unknown-unknown; wasm-opt must accept them.
+    let features = [
+        "--enable-bulk-memory",
+        "--enable-mutable-globals",
+        "--enable-nontrapping-float-to-int",
+        "--enable-sign-ext",
+        "--enable-reference-types",
+        "--enable-multivalue",
+    ];
+    println!("xtask: optimising with wasm-opt -O3 (binaryen from npm)");
+    run(Command::new(&wasm_opt).arg("-O3").args(features).arg(&wasm).arg("-o").arg(&wasm))?;
+    // Node loads web/pkg/puma_lab.js as an ES module through this file (`spec/js-api.md`).
+    std::fs::write(
+        pkg.join("package.json"),
+        "{\n  \"name\": \"puma-lab\",\n  \"type\": \"module\",\n  \"main\": \"puma_lab.js\",\n  \"private\": true\n}\n",
+    )
+    .map_err(|e| format!("web/pkg/package.json: {e}"))?;
+    let (wasm, wasm_gzip) = size_of(&pkg.join("puma_lab_bg.wasm"))?;
+    let (js, js_gzip) = size_of(&pkg.join("puma_lab.js"))?;
+    let kb = |n: usize| n as f64 / 1000.0;
+    println!(
+        "xtask: web/pkg/puma_lab_bg.wasm {:.1} kB ({:.1} kB gzip), puma_lab.js {:.1} kB ({:.1} kB gzip); \
+         download {:.1} kB gzip (budget 1000 kB, aim 600 kB)",
+        kb(wasm),
+        kb(wasm_gzip),
+        kb(js),
+        kb(js_gzip),
+        kb(wasm_gzip + js_gzip)
+    );
+    Ok(())
+}

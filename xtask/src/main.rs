@@ -1,0 +1,49 @@
+//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | help`.
+//!
+//! Everything a fresh machine of this project's kind lacks is installed on first use: the wasm target,
+//! wasm-bindgen-cli of the exact version in Cargo.lock, the npm packages of `tests/` (playwright-core,
+//! pngjs, binaryen's wasm-opt) and Debian's Chromium.
+
+mod build;
+mod serve;
+mod setup;
+mod test;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+usage: cargo xtask <command>
+
+  build                 build the wasm module into web/pkg/ (installs what is missing) and print its size
+  serve [--port N]      build, then serve web/ on http://127.0.0.1:N/ (default 8080; 0 picks a free port)
+        [--no-build]    serve what web/pkg/ already holds
+  test                  every check: fmt, clippy (native + wasm), native tests, wasm tests in Node,
+                        JS API tests, browser tests; ends with `N passed, M failed`
+  help                  this text";
+
+/// The workspace root (the folder above `xtask/`).
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("build") => build::build(),
+        Some("serve") => serve::command(&args[1..]),
+        Some("test") => test::command(),
+        Some("help" | "--help" | "-h") | None => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command '{other}'\n\n{USAGE}")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}

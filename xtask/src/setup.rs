@@ -1,0 +1,123 @@
+//! Installing what a fresh machine lacks, each step only when it is missing.
+
+use crate::root;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Runs a command to completion with inherited output; an error names it.
+pub fn run(cmd: &mut Command) -> Result<(), String> {
+    let shown = format!("{cmd:?}");
+    let status = cmd.status().map_err(|e| format!("cannot start {shown}: {e}"))?;
+    if status.success() { Ok(()) } else { Err(format!("{shown} failed with {status}")) }
+}
+
+/// Runs a command and returns its stdout, or None when it cannot run or fails.
+fn output(cmd: &mut Command) -> Option<String> {
+    let out = cmd.output().ok()?;
+    out.status.success().then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// `$CARGO_HOME/bin` (default `~/.cargo/bin`), where `cargo install` puts binaries.
+pub fn cargo_bin() -> PathBuf {
+    let home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(std::env::var_os("HOME").unwrap_or_default()).join(".cargo"));
+    home.join("bin")
+}
+
+/// PATH with `$CARGO_HOME/bin` first, so that children find wasm-bindgen and its test runner.
+pub fn path_with_cargo_bin() -> std::ffi::OsString {
+    let mut paths = vec![cargo_bin()];
+    if let Some(path) = std::env::var_os("PATH") {
+        paths.extend(std::env::split_paths(&path));
+    }
+    std::env::join_paths(paths).expect("PATH entries are valid")
+}
+
+/// The wasm32-unknown-unknown target of the active toolchain.
+pub fn wasm_target() -> Result<(), String> {
+    let installed =
+        output(Command::new("rustup").args(["target", "list", "--installed"])).unwrap_or_default();
+    if installed.lines().any(|l| l.trim() == "wasm32-unknown-unknown") {
+        return Ok(());
+    }
+    println!("xtask: installing the wasm32-unknown-unknown target");
+    run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))
+}
+
+/// The wasm-bindgen version that Cargo.lock pins for the crate.
+pub fn wasm_bindgen_version() -> Result<String, String> {
+    let lock = std::fs::read_to_string(root().join("Cargo.lock")).map_err(|e| format!("Cargo.lock: {e}"))?;
+    let mut lines = lock.lines();
+    while let Some(line) = lines.next() {
+        if line == "name = \"wasm-bindgen\""
+            && let Some(version) = lines.next().and_then(|l| l.strip_prefix("version = \""))
+        {
+            return Ok(version.trim_end_matches('"').to_string());
+        }
+    }
+    Err("Cargo.lock has no wasm-bindgen package".into())
+}
+
+/// wasm-bindgen-cli (wasm-bindgen and wasm-bindgen-test-runner) of exactly the crate's version.
+pub fn wasm_bindgen_cli() -> Result<(), String> {
+    let version = wasm_bindgen_version()?;
+    let binary = cargo_bin().join("wasm-bindgen");
+    let have = output(Command::new(&binary).arg("--version")).unwrap_or_default();
+    let runner = cargo_bin().join("wasm-bindgen-test-runner");
+    if have.split_whitespace().nth(1) == Some(version.as_str()) && runner.exists() {
+        return Ok(());
+    }
+    println!("xtask: installing wasm-bindgen-cli {version} (several minutes on a fresh machine)");
+    // No --locked: the CLI's own lock file pins a webpki-roots that this registry does not have.
+    run(Command::new("cargo").args(["install", "wasm-bindgen-cli", "--version", &version, "--force"]))
+}
+
+/// The npm packages of tests/ (playwright-core, pngjs, binaryen), installed from the lock file.
+pub fn npm_packages() -> Result<(), String> {
+    let tests = root().join("tests");
+    let stamp = tests.join("node_modules/.package-lock.json");
+    let lock = tests.join("package-lock.json");
+    if is_newer_or_equal(&stamp, &lock) {
+        return Ok(());
+    }
+    println!("xtask: installing the npm packages of tests/ (npm ci)");
+    run(Command::new("npm").args(["ci", "--no-audit", "--no-fund"]).current_dir(&tests))
+}
+
+fn is_newer_or_equal(a: &Path, b: &Path) -> bool {
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    matches!((modified(a), modified(b)), (Some(a), Some(b)) if a >= b)
+}
+
+/// Path to npm binaryen's wasm-opt (Debian's wasm-opt 108 produces broken modules).
+pub fn wasm_opt() -> Result<PathBuf, String> {
+    npm_packages()?;
+    let path = root().join("tests/node_modules/.bin/wasm-opt");
+    if path.exists() { Ok(path) } else { Err(format!("{} is missing after npm ci", path.display())) }
+}
+
+/// The browser the end-to-end tests drive.
+pub const CHROMIUM: &str = "/usr/bin/chromium";
+
+/// Debian's Chromium (and Xvfb, for the WebGPU run), installed with apt-get when missing.
+pub fn chromium() -> Result<(), String> {
+    let missing: Vec<&str> = [("chromium", CHROMIUM), ("xvfb", "/usr/bin/xvfb-run")]
+        .into_iter()
+        .filter(|(_, path)| !Path::new(path).exists())
+        .map(|(package, _)| package)
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    println!("xtask: installing {} with apt-get", missing.join(" and "));
+    let apt = |args: &[&str]| {
+        let mut cmd = Command::new("apt-get");
+        cmd.args(args).env("DEBIAN_FRONTEND", "noninteractive");
+        run(&mut cmd)
+    };
+    apt(&["update"])?;
+    let mut args = vec!["install", "-y"];
+    args.extend(missing);
+    apt(&args)
+}

@@ -1,0 +1,154 @@
+//! `cargo xtask test`: every check in order, stopping at the first failure, then `N passed, M failed`.
+
+use crate::root;
+use crate::setup;
+use std::io::{BufRead, BufReader};
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+/// How a step's output is counted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Counts {
+    /// A check without tests of its own (fmt, clippy, build): one pass or one failure.
+    Check,
+    /// cargo test / wasm-bindgen-test-runner: `test result: ok. N passed; M failed; ...` lines.
+    Cargo,
+    /// node --test with the spec reporter: `ℹ pass N` and `ℹ fail M`.
+    Node,
+}
+
+#[derive(Debug, Default)]
+struct Tally {
+    passed: usize,
+    failed: usize,
+}
+
+fn number_before(line: &str, word: &str) -> Option<usize> {
+    let at = line.find(word)?;
+    line[..at].split_whitespace().last()?.parse().ok()
+}
+
+fn count_line(kind: Counts, line: &str, tally: &mut Tally) {
+    match kind {
+        Counts::Check => {}
+        Counts::Cargo => {
+            if let Some(rest) = line.trim().strip_prefix("test result: ") {
+                tally.passed += number_before(rest, " passed").unwrap_or(0);
+                tally.failed += number_before(rest, " failed").unwrap_or(0);
+            }
+        }
+        Counts::Node => {
+            let trimmed = line.trim_start_matches(|c: char| !c.is_ascii_alphanumeric());
+            if let Some(n) = trimmed.strip_prefix("pass ").and_then(|n| n.trim().parse::<usize>().ok()) {
+                tally.passed += n;
+            } else if let Some(n) = trimmed.strip_prefix("fail ").and_then(|n| n.trim().parse::<usize>().ok())
+            {
+                tally.failed += n;
+            }
+        }
+    }
+}
+
+/// Runs one step, echoing its output and counting its tests. Returns whether it succeeded.
+fn step(name: &str, kind: Counts, cmd: &mut Command, total: &mut Tally) -> bool {
+    println!("\n==> {name}");
+    let started = Instant::now();
+    cmd.current_dir(root()).env("PATH", setup::path_with_cargo_bin()).stdout(Stdio::piped());
+    let mut child = match cmd.spawn() {
+        Ok(child) => child,
+        Err(e) => {
+            println!("xtask: cannot start {name}: {e}");
+            total.failed += 1;
+            return false;
+        }
+    };
+    let mut tally = Tally::default();
+    for line in BufReader::new(child.stdout.take().expect("piped stdout")).lines().map_while(Result::ok) {
+        println!("{line}");
+        count_line(kind, &line, &mut tally);
+    }
+    let ok = child.wait().is_ok_and(|s| s.success());
+    let seconds = started.elapsed().as_secs_f64();
+    if kind == Counts::Check {
+        if ok { tally.passed = 1 } else { tally.failed = 1 }
+    } else if !ok && tally.failed == 0 {
+        tally.failed = 1; // failed before or outside any test (a build error, a crash)
+    }
+    println!(
+        "<== {name}: {} in {seconds:.1} s ({} passed, {} failed)",
+        if ok { "ok" } else { "FAILED" },
+        tally.passed,
+        tally.failed
+    );
+    total.passed += tally.passed;
+    total.failed += tally.failed;
+    ok
+}
+
+fn cargo(args: &[&str]) -> Command {
+    let mut cmd = Command::new("cargo");
+    cmd.args(args);
+    cmd
+}
+
+fn node_tests(folder: &str) -> Command {
+    let mut cmd = Command::new("node");
+    cmd.args(["--test", "--test-reporter=spec", "--test-concurrency=1", folder]);
+    cmd
+}
+
+/// Installs what is missing, then runs every check in order.
+pub fn command() -> Result<(), String> {
+    let started = Instant::now();
+    setup::wasm_target()?;
+    setup::wasm_bindgen_cli()?;
+    setup::npm_packages()?;
+    setup::chromium()?;
+    let xtask = std::env::current_exe().map_err(|e| e.to_string())?;
+    let wasm = "wasm32-unknown-unknown";
+    let mut total = Tally::default();
+    let mut e2e = node_tests("tests/e2e/");
+    e2e.env("PUMA_LAB_XTASK", &xtask).env("PUMA_LAB_CHROMIUM", setup::CHROMIUM);
+    let mut steps: Vec<(&str, Counts, Command)> = vec![
+        ("cargo fmt --check", Counts::Check, cargo(&["fmt", "--all", "--check"])),
+        (
+            "clippy (native)",
+            Counts::Check,
+            cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
+        ),
+        (
+            "clippy (wasm32)",
+            Counts::Check,
+            cargo(&["clippy", "-p", "puma-lab", "--all-targets", "--target", wasm, "--", "-D", "warnings"]),
+        ),
+        ("native tests (cargo test)", Counts::Cargo, cargo(&["test", "--workspace"])),
+        (
+            "wasm tests in Node (cargo test --target wasm32-unknown-unknown)",
+            Counts::Cargo,
+            cargo(&["test", "-p", "puma-lab", "--target", wasm, "--lib", "--tests"]),
+        ),
+        ("build web/pkg (cargo xtask build)", Counts::Check, {
+            let mut cmd = Command::new(&xtask);
+            cmd.arg("build");
+            cmd
+        }),
+        ("JS API tests (node --test tests/api/)", Counts::Node, node_tests("tests/api/")),
+        ("browser tests (node --test tests/e2e/, headless Chromium)", Counts::Node, e2e),
+    ];
+    let mut failed_step = None;
+    for (name, kind, cmd) in &mut steps {
+        if !step(name, *kind, cmd, &mut total) {
+            failed_step = Some(*name);
+            break;
+        }
+    }
+    println!("\nxtask test: {:.0} s in all", started.elapsed().as_secs_f64());
+    if let Some(name) = failed_step {
+        println!("xtask test: stopped at the first failure: {name}");
+    }
+    println!("{} passed, {} failed", total.passed, total.failed);
+    match failed_step {
+        Some(name) => Err(format!("{name} failed")),
+        None => Ok(()),
+    }
+}
