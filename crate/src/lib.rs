@@ -1,14 +1,18 @@
 //! PUMA Lab: a PUMA 560 operational-space control and singularity lab.
 //!
-//! The pure core (`math`, `model`, `scene`) knows nothing of the browser; `api` (the JavaScript surface),
+//! The pure core (`math`, `model`, `control`, `sim`, `lab`, `scene`, `camera`) knows nothing of the browser; `api` (the JavaScript surface),
 //! `render` (wgpu) and `web` (the page) are the edges and depend on it, never the other way round.
 
 pub mod api;
 pub mod camera;
+pub mod control;
 pub mod error;
+pub mod lab;
 pub mod math;
 pub mod model;
 pub mod scene;
+pub mod settings;
+pub mod sim;
 
 #[cfg(target_arch = "wasm32")]
 pub mod render;
@@ -18,3 +22,5 @@ pub mod web;
 pub use math::{Jacobian, Joints, MassMatrix, Transform, Vec3};
 pub use model::kinematics::Kinematics;
 pub use model::singularity::SingularityFunctions;
+pub use lab::{Lab, LabState};
+pub use settings::Settings;

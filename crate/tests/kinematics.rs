@@ -104,3 +104,18 @@ fn jacobians_equal_finite_differences_of_forward_kinematics() {
     }
     assert!(worst < 1e-8, "worst Jacobian error {worst:e}");
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn bias_acceleration_equals_finite_difference_of_j_times_qd() {
+    let mut rng = Rng::new(13);
+    for _ in 0..200 {
+        let (q, qd) = (rng.q(), rng.joints(2.0));
+        let h = 1e-6;
+        let j_plus = Kinematics::new(&(q + qd * h)).jacobian();
+        let j_minus = Kinematics::new(&(q - qd * h)).jacobian();
+        let expected = (j_plus - j_minus) / (2.0 * h) * qd;
+        let got = Kinematics::new(&q).bias_acceleration(&qd);
+        let err = max_abs((got - expected).iter().copied());
+        assert!(err < 1e-7, "J̇q̇ vs finite differences at q={q:?} qd={qd:?}: error {err:e}");
+    }
+}

@@ -4,4 +4,5 @@
 //! starts with the function's name and names the argument and what was allowed.
 
 pub mod convert;
+pub mod lab;
 pub mod model;

@@ -89,3 +89,37 @@ impl Kinematics {
         self.jacobian_at(&self.base_from_flange().translation)
     }
 }
+
+impl Kinematics {
+    /// J̇ q̇ at the wrist centre: the acceleration [a; α] (base frame) the arm has with q̈ = 0 at rates `qd`.
+    ///
+    /// Column i of J is [z_i × (p − o_i); z_i]; with ω_{i−1} the angular velocity of link i−1 and
+    /// v_i the velocity of origin o_i, ż_i = ω_{i−1} × z_i and d/dt (p − o_i) = v_p − v_i, so
+    /// J̇q̇ = Σ q̇_i [ż_i × (p − o_i) + z_i × (v_p − v_i); ż_i].
+    pub fn bias_acceleration(&self, qd: &Joints) -> nalgebra::Vector6<f64> {
+        let p = self.p_wrist_in_base();
+        // Velocities of every origin (o_i lies on link i−1) and angular velocities of every link.
+        let mut v_origin = [Vec3::zeros(); DOF];
+        let mut omega_before = [Vec3::zeros(); DOF];
+        let mut omega = Vec3::zeros();
+        for i in 0..DOF {
+            if i > 0 {
+                let step = self.origin_in_base(i) - self.origin_in_base(i - 1);
+                v_origin[i] = v_origin[i - 1] + omega.cross(&step);
+            }
+            omega_before[i] = omega;
+            omega += self.z_in_base(i) * qd[i];
+        }
+        // p is the origin of frames 4–6, fixed on link 3.
+        let v_p = v_origin[5];
+        let mut linear = Vec3::zeros();
+        let mut angular = Vec3::zeros();
+        for i in 0..DOF {
+            let z = self.z_in_base(i);
+            let z_dot = omega_before[i].cross(&z);
+            angular += z_dot * qd[i];
+            linear += (z_dot.cross(&(p - self.origin_in_base(i))) + z.cross(&(v_p - v_origin[i]))) * qd[i];
+        }
+        nalgebra::Vector6::new(linear.x, linear.y, linear.z, angular.x, angular.y, angular.z)
+    }
+}

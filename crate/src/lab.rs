@@ -1,0 +1,294 @@
+//! `Lab`: settings, simulator and controller together; what the JavaScript `Lab` class wraps.
+
+use crate::control::Pose;
+use crate::control::modes::{Mode, Target, command};
+use crate::control::singularity::Locks;
+use crate::control::trajectory::Trajectory;
+use crate::error::{InputError, check_range};
+use crate::math::{Joints, Vec3};
+use crate::model::kinematics::Kinematics;
+use crate::model::puma560::{Q_MAX, Q_MIN, ready_pose};
+use crate::model::singularity::SingularityFunctions;
+use crate::settings::Settings;
+use crate::sim::{Dynamics, State, integrate};
+use nalgebra::{Quaternion, UnitQuaternion};
+
+/// The mode a new lab starts in: it holds the home pose still (decoupled joint hold).
+pub const DEFAULT_MODE: Mode = Mode::JHold;
+/// Goal positions are accepted within this box around the base [m] (goals beyond reach are allowed).
+pub const GOAL_POSITION_RANGE: f64 = 3.0;
+/// Joint goals are accepted within ±2π (goals beyond the joint limits are allowed; the stops hold).
+pub const JOINT_GOAL_RANGE: f64 = core::f64::consts::TAU;
+/// The most ticks one `step` call runs (a minute of simulated time at 10 kHz).
+pub const MAX_STEP_TICKS: u32 = 600_000;
+
+/// Everything `state()` reports.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LabState {
+    pub time: f64,
+    pub mode: Mode,
+    pub q: Joints,
+    pub dq: Joints,
+    /// Applied torque at the last tick (after clamping) [N·m].
+    pub tau: Joints,
+    /// The controller's command at the last tick (before clamping) [N·m].
+    pub tau_commanded: Joints,
+    pub pose: Pose,
+    pub goal: Pose,
+    pub joint_goal: Joints,
+    pub singularities: Locks,
+    pub torque_ratio_peak: f64,
+    pub diverged: bool,
+    pub message: String,
+}
+
+/// The simulated PUMA 560 with its controller.
+#[derive(Clone, Debug)]
+pub struct Lab {
+    settings: Settings,
+    mode: Mode,
+    state: State,
+    joint_goal: Joints,
+    goal: Pose,
+    /// The pose captured when a hold mode was entered.
+    hold_joints: Joints,
+    hold_pose: Pose,
+    /// `track`'s trajectory and the time it started.
+    trajectory: Option<(Trajectory, f64)>,
+    locks: Locks,
+    tau: Joints,
+    tau_commanded: Joints,
+    torque_ratio_peak: f64,
+    diverged: bool,
+    message: String,
+}
+
+/// Checks that a joint vector lies within the limits (for `reset`).
+fn check_within_limits(arg: &'static str, q: &Joints) -> Result<(), InputError> {
+    for i in 0..6 {
+        check_range(arg, Some(i), q[i], Q_MIN[i], Q_MAX[i])?;
+    }
+    Ok(())
+}
+
+impl Lab {
+    /// A lab at rest at the home pose (the ready pose), in `DEFAULT_MODE`, with `settings`.
+    pub fn new(settings: Settings) -> Result<Self, InputError> {
+        settings.validate()?;
+        let home = ready_pose();
+        let pose = Pose::of(&Kinematics::new(&home));
+        let mut lab = Self {
+            settings,
+            mode: DEFAULT_MODE,
+            state: State { q: home, dq: Joints::zeros(), time: 0.0 },
+            joint_goal: home,
+            goal: pose,
+            hold_joints: home,
+            hold_pose: pose,
+            trajectory: None,
+            locks: Locks::default(),
+            tau: Joints::zeros(),
+            tau_commanded: Joints::zeros(),
+            torque_ratio_peak: 0.0,
+            diverged: false,
+            message: String::new(),
+        };
+        lab.reset(None)?;
+        Ok(lab)
+    }
+
+    /// The current settings.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// Replaces the settings after validating them as a whole (nothing changes on error).
+    pub fn set_settings(&mut self, settings: Settings) -> Result<(), InputError> {
+        settings.validate()?;
+        self.settings = settings;
+        self.locks = Locks::detect(&SingularityFunctions::new(&self.state.q), &self.settings.singularity_bound);
+        Ok(())
+    }
+
+    /// Joint angles `q` (default home), zero velocity, time 0, peaks cleared, both goals at the new pose;
+    /// the mode is kept (a goto or hold mode then stands still).
+    pub fn reset(&mut self, q: Option<Joints>) -> Result<(), InputError> {
+        let q = q.unwrap_or_else(ready_pose);
+        check_within_limits("q", &q)?;
+        self.state = State { q, dq: Joints::zeros(), time: 0.0 };
+        let pose = Pose::of(&Kinematics::new(&q));
+        self.joint_goal = q;
+        self.goal = pose;
+        self.hold_joints = q;
+        self.hold_pose = pose;
+        self.trajectory = None;
+        self.locks = Locks::detect(&SingularityFunctions::new(&q), &self.settings.singularity_bound);
+        let d = Dynamics::new(&self.state, self.settings.rotor_inertia);
+        self.tau = d.b_plus_g;
+        self.tau_commanded = d.b_plus_g;
+        self.torque_ratio_peak = 0.0;
+        self.diverged = false;
+        self.message.clear();
+        self.start_mode();
+        Ok(())
+    }
+
+    /// Switches mode; holds capture the current pose, gotos and `track` start from the current state.
+    pub fn set_mode(&mut self, mode: Mode) {
+        self.mode = mode;
+        self.start_mode();
+    }
+
+    fn current_pose(&self) -> Pose {
+        Pose::of(&Kinematics::new(&self.state.q))
+    }
+
+    fn start_mode(&mut self) {
+        self.hold_joints = self.state.q;
+        self.hold_pose = self.current_pose();
+        self.trajectory = None;
+        if self.mode == Mode::Track {
+            self.plan_track();
+        }
+    }
+
+    fn plan_track(&mut self) {
+        let from = self.current_pose();
+        let (v_max, w_max) = (self.settings.v_max, self.settings.w_max);
+        let plan = Trajectory::plan(
+            from.position,
+            from.orientation,
+            self.goal.position,
+            self.goal.orientation,
+            v_max,
+            w_max,
+        );
+        self.trajectory = Some((plan, self.state.time));
+    }
+
+    /// Sets the joint-space modes' goal [rad] (within ±2π; beyond the joint limits is allowed).
+    pub fn set_joint_goal(&mut self, q: Joints) -> Result<(), InputError> {
+        for i in 0..6 {
+            check_range("q", Some(i), q[i], -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)?;
+        }
+        self.joint_goal = q;
+        Ok(())
+    }
+
+    /// Sets the operational-space goal: wrist-centre position [m] and, optionally, R06 as a quaternion
+    /// [w, x, y, z] (normalised here; default: keep the current orientation goal).
+    pub fn set_goal(&mut self, position: Vec3, orientation: Option<[f64; 4]>) -> Result<(), InputError> {
+        for i in 0..3 {
+            check_range("position", Some(i), position[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
+        }
+        let orientation = match orientation {
+            None => self.goal.orientation,
+            Some([w, x, y, z]) => {
+                let q = Quaternion::new(w, x, y, z);
+                let norm = q.norm();
+                if !norm.is_finite() || norm < 1e-9 {
+                    return Err(InputError::Invalid {
+                        arg: "orientation",
+                        reason: format!("[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"),
+                    });
+                }
+                UnitQuaternion::from_quaternion(q)
+            }
+        };
+        self.goal = Pose { position, orientation };
+        if self.mode == Mode::Track {
+            self.plan_track();
+        }
+        Ok(())
+    }
+
+    /// Advances by `ticks` servo periods; returns how many ran (fewer once the simulation has diverged).
+    pub fn step(&mut self, ticks: u32) -> Result<u32, InputError> {
+        if ticks > MAX_STEP_TICKS {
+            return Err(InputError::OutOfRange {
+                arg: "ticks",
+                index: None,
+                value: f64::from(ticks),
+                min: 0.0,
+                max: f64::from(MAX_STEP_TICKS),
+            });
+        }
+        for done in 0..ticks {
+            if self.diverged || !self.tick() {
+                return Ok(done);
+            }
+        }
+        Ok(ticks)
+    }
+
+    /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
+    fn tick(&mut self) -> bool {
+        let s = self.settings;
+        let d = Dynamics::new(&self.state, s.rotor_inertia);
+        let locks = self.locks.update(&SingularityFunctions::new(&self.state.q), &s.singularity_bound);
+        let sample;
+        let target = match self.mode {
+            Mode::Float => Target::None,
+            Mode::NjHold | Mode::JHold => Target::Joints(&self.hold_joints),
+            Mode::NjGoto | Mode::JGoto => Target::Joints(&self.joint_goal),
+            Mode::NHold | Mode::Hold => Target::Pose(&self.hold_pose),
+            Mode::NGoto | Mode::Goto => Target::Pose(&self.goal),
+            Mode::Track => {
+                let (plan, start) = self.trajectory.expect("track always has a plan");
+                sample = plan.sample(self.state.time - start);
+                Target::Trajectory(&sample)
+            }
+        };
+        let tau_commanded = command(self.mode, &d, target, &s, &locks);
+        let tau = if s.torque_limit {
+            tau_commanded.zip_map(&s.torque_limits, |t, limit| t.clamp(-limit, limit))
+        } else {
+            tau_commanded
+        };
+        match integrate(&self.state, &d, &tau, s.dt()) {
+            Ok(next) => {
+                let ratio = tau_commanded.component_div(&s.torque_limits).abs().max();
+                self.torque_ratio_peak = self.torque_ratio_peak.max(ratio);
+                self.state = next;
+                self.locks = locks;
+                self.tau = tau;
+                self.tau_commanded = tau_commanded;
+                true
+            }
+            Err(divergence) => {
+                self.diverged = true;
+                self.message = divergence.message;
+                false
+            }
+        }
+    }
+
+    /// Everything the API reports.
+    pub fn state(&self) -> LabState {
+        LabState {
+            time: self.state.time,
+            mode: self.mode,
+            q: self.state.q,
+            dq: self.state.dq,
+            tau: self.tau,
+            tau_commanded: self.tau_commanded,
+            pose: self.current_pose(),
+            goal: self.goal,
+            joint_goal: self.joint_goal,
+            singularities: self.locks,
+            torque_ratio_peak: self.torque_ratio_peak,
+            diverged: self.diverged,
+            message: self.message.clone(),
+        }
+    }
+
+    /// The simulator's state (q, q̇, t).
+    pub fn sim_state(&self) -> &State {
+        &self.state
+    }
+
+    /// The current mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+}

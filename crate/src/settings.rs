@@ -1,0 +1,147 @@
+//! The lab's settings (`spec/js-api.md`'s `Settings`), their defaults and their allowed ranges.
+//!
+//! Every default is documented in the README. A change is validated as a whole before it is applied.
+
+use crate::error::{InputError, check_range};
+use crate::math::Joints;
+use crate::model::puma560::TORQUE_LIMITS;
+use nalgebra::Vector6;
+
+/// Thresholds on the three singularity functions below which the controller considers itself in a lock.
+///
+/// Units are those of the functions: head and elbow in m (a2c2 + a3c23 + d4s23 is the wrist centre's
+/// distance from the z1 axis in the arm's plane; d4c3 − a3s3 is the forearm's length times the sine of
+/// the elbow's bend from straight), wrist unitless (s5). A flag turns on when |function| < bound and off
+/// again only when |function| > (1 + HYSTERESIS) · bound, so it does not chatter at the boundary.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SingularityBound {
+    /// Head-lock bound [m].
+    pub head: f64,
+    /// Elbow-lock bound [m].
+    pub elbow: f64,
+    /// Wrist-lock bound on |s5| [1].
+    pub wrist: f64,
+}
+
+/// The relative width of the hysteresis band above each singularity bound.
+pub const HYSTERESIS: f64 = 0.25;
+
+impl Default for SingularityBound {
+    /// Head 0.08 m off the base axis, elbow 0.06 m (about 8° from straight), wrist |s5| 0.15 (about 8.6°):
+    /// well before the analytic singularities, as the handout asks.
+    fn default() -> Self {
+        Self { head: 0.08, elbow: 0.06, wrist: 0.15 }
+    }
+}
+
+/// Everything the user can set, with the lab's defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Servo (controller and integration) rate [Hz].
+    pub servo_rate: f64,
+    /// Joint-space proportional gains [1/s²].
+    pub kp_joint: Joints,
+    /// Joint-space derivative gains [1/s].
+    pub kv_joint: Joints,
+    /// Operational-space proportional gains, position (x, y, z) then orientation [1/s²].
+    pub kp_op: Vector6<f64>,
+    /// Operational-space derivative gains, position then orientation [1/s].
+    pub kv_op: Vector6<f64>,
+    /// Joint velocity limits of the joint goto modes [rad/s].
+    pub dq_max: Joints,
+    /// Linear velocity limit of the operational-space goto modes [m/s].
+    pub v_max: f64,
+    /// Angular velocity limit of the operational-space goto modes [rad/s].
+    pub w_max: f64,
+    /// The lab's "torque limit" switch: clamp the applied torque to `torque_limits`.
+    pub torque_limit: bool,
+    /// Joint torque limits [N·m].
+    pub torque_limits: Joints,
+    /// Whether OpDynamics handles singularities (true) or is the plain law (false).
+    pub singularity_handling: bool,
+    /// When the controller considers itself in each lock.
+    pub singularity_bound: SingularityBound,
+    /// Include the reflected rotor inertia G²·Jm in the simulated and the controller's A.
+    pub rotor_inertia: bool,
+}
+
+impl Default for Settings {
+    /// The course's critically damped gains (kp = 400, kv = 40) and velocity limits under which an ordinary
+    /// goto stays within the torque limits with the switch off (the handout's basic test).
+    fn default() -> Self {
+        Self {
+            servo_rate: 1000.0,
+            kp_joint: Joints::repeat(400.0),
+            kv_joint: Joints::repeat(40.0),
+            kp_op: Vector6::repeat(400.0),
+            kv_op: Vector6::repeat(40.0),
+            dq_max: Joints::repeat(0.4),
+            v_max: 0.2,
+            w_max: 0.8,
+            torque_limit: false,
+            torque_limits: Joints::from(TORQUE_LIMITS),
+            singularity_handling: true,
+            singularity_bound: SingularityBound::default(),
+            rotor_inertia: true,
+        }
+    }
+}
+
+/// Allowed ranges, named once so that validation and error messages agree.
+pub mod range {
+    /// Servo rate [Hz].
+    pub const SERVO_RATE: (f64, f64) = (250.0, 10_000.0);
+    /// Proportional gains [1/s²] (√kp · dt stays below 0.4 at the slowest servo rate).
+    pub const KP: (f64, f64) = (0.0, 10_000.0);
+    /// Derivative gains [1/s] (kv · dt stays below 0.8 at the slowest servo rate).
+    pub const KV: (f64, f64) = (0.0, 200.0);
+    /// Joint velocity limits [rad/s].
+    pub const DQ_MAX: (f64, f64) = (0.001, 10.0);
+    /// Linear velocity limit [m/s].
+    pub const V_MAX: (f64, f64) = (0.001, 5.0);
+    /// Angular velocity limit [rad/s].
+    pub const W_MAX: (f64, f64) = (0.001, 20.0);
+    /// Torque limits [N·m].
+    pub const TORQUE_LIMITS: (f64, f64) = (0.01, 10_000.0);
+    /// Head and elbow bounds [m].
+    pub const LINEAR_BOUND: (f64, f64) = (0.001, 0.3);
+    /// Wrist bound on |s5|.
+    pub const WRIST_BOUND: (f64, f64) = (0.001, 0.9);
+}
+
+fn check_all<const N: usize>(
+    arg: &'static str,
+    values: &nalgebra::SVector<f64, N>,
+    (min, max): (f64, f64),
+) -> Result<(), InputError> {
+    for (i, &x) in values.iter().enumerate() {
+        check_range(arg, Some(i), x, min, max)?;
+    }
+    Ok(())
+}
+
+impl Settings {
+    /// The servo period [s].
+    pub fn dt(&self) -> f64 {
+        1.0 / self.servo_rate
+    }
+
+    /// Checks every field against its range; the first violation is the error.
+    pub fn validate(&self) -> Result<(), InputError> {
+        check_range("servoRate", None, self.servo_rate, range::SERVO_RATE.0, range::SERVO_RATE.1)?;
+        check_all("kpJoint", &self.kp_joint, range::KP)?;
+        check_all("kvJoint", &self.kv_joint, range::KV)?;
+        check_all("kpOp", &self.kp_op, range::KP)?;
+        check_all("kvOp", &self.kv_op, range::KV)?;
+        check_all("dqMax", &self.dq_max, range::DQ_MAX)?;
+        check_range("vMax", None, self.v_max, range::V_MAX.0, range::V_MAX.1)?;
+        check_range("wMax", None, self.w_max, range::W_MAX.0, range::W_MAX.1)?;
+        check_all("torqueLimits", &self.torque_limits, range::TORQUE_LIMITS)?;
+        let b = &self.singularity_bound;
+        let (lo, hi) = range::LINEAR_BOUND;
+        check_range("singularityBound.head", None, b.head, lo, hi)?;
+        check_range("singularityBound.elbow", None, b.elbow, lo, hi)?;
+        check_range("singularityBound.wrist", None, b.wrist, range::WRIST_BOUND.0, range::WRIST_BOUND.1)?;
+        Ok(())
+    }
+}

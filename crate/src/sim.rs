@@ -1,0 +1,147 @@
+//! The simulator: state (q, q̇, t), the model quantities of one servo tick, forward dynamics
+//! q̈ = A⁻¹(τ − b − G), semi-implicit Euler integration, joint stops, and the divergence guard.
+//!
+//! Pipeline per tick (MuJoCo's order): position and velocity stage (`Dynamics::new`: kinematics, J, A, its
+//! Cholesky factor, b + G), control (the caller's τ), actuation (torque clamp), acceleration (A⁻¹ with the
+//! joint-stop torques), integration. The controller and the integrator share one `Dynamics`, so A, b, G
+//! and J are computed once per tick.
+
+use crate::math::{Jacobian, Joints, MassMatrix};
+use crate::model::dynamics::{coriolis_and_gravity, gravity_torque, mass_matrix, mass_matrix_with_rotors};
+use crate::model::kinematics::Kinematics;
+use crate::model::puma560::{DOF, Q_MAX, Q_MIN};
+use nalgebra::{Cholesky, Const, Vector6};
+
+/// The arm's state: joint angles [rad], rates [rad/s] and simulated time [s].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    pub q: Joints,
+    pub dq: Joints,
+    pub time: f64,
+}
+
+/// The model at one state: everything the controller and the integrator read during a tick.
+#[derive(Clone, Copy, Debug)]
+pub struct Dynamics {
+    pub q: Joints,
+    pub dq: Joints,
+    pub kin: Kinematics,
+    /// A(q), with the rotor inertia when it is on [kg·m²].
+    pub a: MassMatrix,
+    a_factor: Cholesky<f64, Const<6>>,
+    /// b(q, q̇) + G(q) [N·m].
+    pub b_plus_g: Joints,
+    /// The wrist-centre Jacobian.
+    pub j: Jacobian,
+}
+
+impl Dynamics {
+    /// Computes the model at `state`; `rotors` adds G²·Jm to A.
+    pub fn new(state: &State, rotors: bool) -> Self {
+        let kin = Kinematics::new(&state.q);
+        let a = if rotors { mass_matrix_with_rotors(&kin) } else { mass_matrix(&kin) };
+        // A is symmetric positive definite everywhere (tested over the whole joint range).
+        let a_factor = a.cholesky().expect("A(q) is positive definite");
+        Self {
+            q: state.q,
+            dq: state.dq,
+            kin,
+            a,
+            a_factor,
+            b_plus_g: coriolis_and_gravity(&kin, &state.dq),
+            j: kin.jacobian(),
+        }
+    }
+
+    /// A⁻¹ x, by the Cholesky factor.
+    pub fn solve_a(&self, x: &Joints) -> Joints {
+        self.a_factor.solve(x)
+    }
+
+    /// A⁻¹ M for a 6-column matrix M.
+    pub fn solve_a_matrix(&self, m: &Jacobian) -> Jacobian {
+        self.a_factor.solve(m)
+    }
+
+    /// G(q) alone (one more RNEA pass; only the modes without dynamic decoupling need it).
+    pub fn gravity(&self) -> Joints {
+        gravity_torque(&self.kin)
+    }
+
+    /// The wrist centre's twist ẋ = J q̇ = [v; ω].
+    pub fn twist(&self) -> Vector6<f64> {
+        self.j * self.dq
+    }
+}
+
+/// Natural frequency of the joint stops [rad/s]: stiff next to the controller (√400 = 20 rad/s), and
+/// ω·dt = 0.15 at 1 kHz, well inside semi-implicit Euler's stability limit of 2.
+const STOP_FREQUENCY: f64 = 150.0;
+/// How far past a limit the hard clamp allows a joint [rad] (1°): the documented worst case.
+pub const STOP_MARGIN: f64 = core::f64::consts::PI / 180.0;
+/// Joint rates above this are taken as divergence [rad/s] (the PUMA's own maximum is about 4 rad/s).
+pub const MAX_RATE: f64 = 100.0;
+
+/// The torque of the joint stops: a critically damped spring beyond each limit, scaled by the joint's
+/// own inertia A_ii so that every joint's stop has the same natural frequency [N·m].
+pub fn joint_stop_torque(state: &State, a: &MassMatrix, servo_rate: f64) -> Joints {
+    let omega = STOP_FREQUENCY.min(0.3 * servo_rate);
+    Joints::from_fn(|i, _| {
+        let (q, dq) = (state.q[i], state.dq[i]);
+        let beyond = if q > Q_MAX[i] {
+            q - Q_MAX[i]
+        } else if q < Q_MIN[i] {
+            q - Q_MIN[i]
+        } else {
+            return 0.0;
+        };
+        let inertia = a[(i, i)];
+        // Damp only the motion that goes further in, so the stop never pulls the joint back in.
+        let inward = if beyond * dq > 0.0 { dq } else { 0.0 };
+        -inertia * omega * omega * beyond - 2.0 * inertia * omega * inward
+    })
+}
+
+/// Why a tick was refused: the figures that made the state absurd.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Divergence {
+    pub message: String,
+}
+
+/// Advances `state` by `dt` under the applied torque `tau` (semi-implicit Euler: q̇ first, then q with the
+/// new q̇). Returns the new state, or the divergence that would have happened (the state is not changed).
+pub fn integrate(state: &State, dynamics: &Dynamics, tau: &Joints, dt: f64) -> Result<State, Divergence> {
+    let stop = joint_stop_torque(state, &dynamics.a, 1.0 / dt);
+    let qdd = dynamics.solve_a(&(tau + stop - dynamics.b_plus_g));
+    let mut dq = state.dq + qdd * dt;
+    let mut q = state.q + dq * dt;
+    // The hard clamp: the stop's spring should keep q within STOP_MARGIN; this guarantees it.
+    for i in 0..DOF {
+        if q[i] > Q_MAX[i] + STOP_MARGIN {
+            q[i] = Q_MAX[i] + STOP_MARGIN;
+            dq[i] = dq[i].min(0.0);
+        } else if q[i] < Q_MIN[i] - STOP_MARGIN {
+            q[i] = Q_MIN[i] - STOP_MARGIN;
+            dq[i] = dq[i].max(0.0);
+        }
+    }
+    let time = state.time + dt;
+    for i in 0..DOF {
+        if !(tau[i].is_finite() && qdd[i].is_finite() && dq[i].is_finite() && q[i].is_finite())
+            || dq[i].abs() > MAX_RATE
+        {
+            return Err(Divergence {
+                message: format!(
+                    "the simulation diverged at t = {time:.3} s: joint {} had τ = {:.4e} N·m, q̈ = {:.4e} rad/s², \
+                     q̇ = {:.4e} rad/s (limit {MAX_RATE} rad/s); stepping stopped, the last good state is kept \
+                     (reset to go on)",
+                    i + 1,
+                    tau[i],
+                    qdd[i],
+                    dq[i]
+                ),
+            });
+        }
+    }
+    Ok(State { q, dq, time })
+}
