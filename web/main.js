@@ -1,6 +1,6 @@
-// Boots PUMA Lab in the page: loads the wasm module, starts the 3D view, runs the frame loop.
-// The page logic lives in Rust; this file only wires the module to the document.
-import init, { start } from './pkg/puma_lab.js';
+// Boots PUMA Lab in the page: loads the wasm module, creates the Lab and the 3D view, runs the frame
+// loop. The lab logic lives in Rust; this file only wires the module to the document.
+import init, { Lab, start } from './pkg/puma_lab.js';
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('view');
@@ -12,22 +12,37 @@ function showError(text) {
   status.textContent = 'Not running';
 }
 
+/** Main-thread time per frame over the last frames (simulation + scene + render submission). */
+const frameTimes = [];
+function frameStats() {
+  const sorted = [...frameTimes].sort((a, b) => a - b);
+  const at = (p) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] : 0);
+  return { frames: sorted.length, medianMs: at(0.5), p95Ms: at(0.95) };
+}
+
 async function boot() {
   await init();
+  const lab = new Lab();
+  window.lab = lab;
   let view;
   try {
     view = await start(canvas);
   } catch (error) {
-    window.labView = { backend: 'none' };
+    window.labView = { backend: 'none', frameStats };
     showError(`PUMA Lab needs WebGPU or WebGL2 to draw the arm, and neither is available here: ${error}`);
     document.body.dataset.ready = '1';
     return;
   }
-  window.labView = { backend: view.backend, view };
+  window.labView = { backend: view.backend, view, frameStats };
   status.textContent = `Rendering with ${view.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
+  let last = performance.now();
   let first = true;
-  const frame = () => {
-    const drew = view.frame();
+  const frame = (now) => {
+    const begin = performance.now();
+    const drew = view.frame(lab, (now - last) / 1000);
+    last = now;
+    frameTimes.push(performance.now() - begin);
+    if (frameTimes.length > 240) frameTimes.shift();
     if (first && drew) {
       first = false;
       document.body.dataset.ready = '1';

@@ -106,7 +106,8 @@ impl Lab {
     pub fn set_settings(&mut self, settings: Settings) -> Result<(), InputError> {
         settings.validate()?;
         self.settings = settings;
-        self.locks = Locks::detect(&SingularityFunctions::new(&self.state.q), &self.settings.singularity_bound);
+        self.locks =
+            Locks::detect(&SingularityFunctions::new(&self.state.q), &self.settings.singularity_bound);
         Ok(())
     }
 
@@ -189,7 +190,9 @@ impl Lab {
                 if !norm.is_finite() || norm < 1e-9 {
                     return Err(InputError::Invalid {
                         arg: "orientation",
-                        reason: format!("[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"),
+                        reason: format!(
+                            "[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"
+                        ),
                     });
                 }
                 UnitQuaternion::from_quaternion(q)
@@ -225,7 +228,7 @@ impl Lab {
     fn tick(&mut self) -> bool {
         let s = self.settings;
         let d = Dynamics::new(&self.state, s.rotor_inertia);
-        let locks = self.locks.update(&SingularityFunctions::new(&self.state.q), &s.singularity_bound);
+        let locks = self.locks.update(&SingularityFunctions::of(&d.kin), &s.singularity_bound);
         let sample;
         let target = match self.mode {
             Mode::Float => Target::None,

@@ -19,8 +19,8 @@ pub mod render;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
+pub use lab::{Lab, LabState};
 pub use math::{Jacobian, Joints, MassMatrix, Transform, Vec3};
 pub use model::kinematics::Kinematics;
 pub use model::singularity::SingularityFunctions;
-pub use lab::{Lab, LabState};
 pub use settings::Settings;

@@ -28,7 +28,10 @@ fn lab_at(q: Joints) -> Lab {
 /// Position [m] and orientation [rad] errors of the wrist to the lab's operational-space goal.
 fn pose_errors(lab: &Lab) -> (f64, f64) {
     let s = lab.state();
-    ((s.goal.position - s.pose.position).norm(), orientation_error(&s.goal.orientation, &s.pose.orientation).norm())
+    (
+        (s.goal.position - s.pose.position).norm(),
+        orientation_error(&s.goal.orientation, &s.pose.orientation).norm(),
+    )
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -96,7 +99,10 @@ fn holds_hold_after_a_moving_switch() {
         }
         let drift = (lab.state().pose.position - captured).norm();
         let name = mode.name();
-        assert!(drift < tol, "{name}: wrist {drift:.2e} m from the captured pose after {seconds} s (tolerance {tol:e})");
+        assert!(
+            drift < tol,
+            "{name}: wrist {drift:.2e} m from the captured pose after {seconds} s (tolerance {tol:e})"
+        );
         assert!(worst < 0.05, "{name}: wandered {worst:.2e} m from the captured pose");
     }
 }
@@ -128,9 +134,17 @@ fn mode_switches_never_jump() {
         // Decoupled modes command at most kv · (|q̇| + dqMax) ≈ 40 · 0.8 rad/s² per joint. Without
         // decoupling the same kv acts as a torque on the 0.2 kg·m² wrist joints, so up to about
         // 40 · 0.8 / 0.2 = 160 rad/s². A switch that captured a stale pose would command far more.
-        let bound = if matches!(mode, Mode::NjHold | Mode::NjGoto | Mode::NHold | Mode::NGoto) { 200.0 } else { 60.0 };
+        let bound = if matches!(mode, Mode::NjHold | Mode::NjGoto | Mode::NHold | Mode::NGoto) {
+            200.0
+        } else {
+            60.0
+        };
         worst = worst.max(qdd / bound);
-        assert!(qdd < bound, "switch goto → {}: |q̈| = {qdd:.1} rad/s² on the first tick (bound {bound})", mode.name());
+        assert!(
+            qdd < bound,
+            "switch goto → {}: |q̈| = {qdd:.1} rad/s² on the first tick (bound {bound})",
+            mode.name()
+        );
     }
     assert!(worst < 1.0, "worst |q̈| at a switch {:.0} % of its bound", worst * 100.0);
 }

@@ -41,7 +41,8 @@ fn free_motion_conserves_energy() {
 #[wasm_bindgen_test(unsupported = test)]
 fn joint_stops_hold_a_goal_outside_the_limits() {
     for (mode, torque_limit) in [(Mode::NjGoto, false), (Mode::JGoto, false), (Mode::NjGoto, true)] {
-        let mut lab = Lab::new(Settings { torque_limit, dq_max: Joints::repeat(2.0), ..Settings::default() }).unwrap();
+        let mut lab =
+            Lab::new(Settings { torque_limit, dq_max: Joints::repeat(2.0), ..Settings::default() }).unwrap();
         lab.reset(Some(Joints::new(2.5, -0.8, 1.2, 2.7, -1.4, 4.3))).unwrap();
         lab.set_mode(mode);
         // Every joint's goal is beyond a limit.
@@ -71,7 +72,8 @@ fn joint_stops_hold_a_goal_outside_the_limits() {
 #[wasm_bindgen_test(unsupported = test)]
 fn torque_clamp_clamps_and_the_peak_reports_the_demand() {
     let limits = Joints::new(97.6, 20.0, 89.4, 24.2, 20.1, 21.3);
-    let mut lab = Lab::new(Settings { torque_limit: true, torque_limits: limits, ..Settings::default() }).unwrap();
+    let mut lab =
+        Lab::new(Settings { torque_limit: true, torque_limits: limits, ..Settings::default() }).unwrap();
     lab.reset(Some(Joints::new(0.3, -0.8, 1.2, 0.5, -0.7, 0.2))).unwrap();
     lab.set_mode(Mode::JHold);
     lab.step(1).unwrap();
@@ -79,9 +81,19 @@ fn torque_clamp_clamps_and_the_peak_reports_the_demand() {
     // Holding this pose needs |G2| ≈ 29.7 N·m > 20 N·m: the applied torque is clamped, the demand is not.
     assert!((s.tau[1].abs() - 20.0).abs() < 1e-12, "applied τ2 = {} with a 20 N·m limit", s.tau[1]);
     assert!(s.tau_commanded[1].abs() > 29.0, "commanded τ2 = {}", s.tau_commanded[1]);
-    assert!(s.torque_ratio_peak > 1.45, "torqueRatioPeak {} should report the unclamped demand", s.torque_ratio_peak);
+    assert!(
+        s.torque_ratio_peak > 1.45,
+        "torqueRatioPeak {} should report the unclamped demand",
+        s.torque_ratio_peak
+    );
     for i in 0..6 {
-        assert!(s.tau[i].abs() <= limits[i] + 1e-12, "τ{} = {} beyond its limit {}", i + 1, s.tau[i], limits[i]);
+        assert!(
+            s.tau[i].abs() <= limits[i] + 1e-12,
+            "τ{} = {} beyond its limit {}",
+            i + 1,
+            s.tau[i],
+            limits[i]
+        );
     }
     // The arm sags under the clamp: joint 2 cannot hold the upper arm.
     lab.step(500).unwrap();
@@ -102,7 +114,11 @@ fn divergence_stops_with_a_message_and_keeps_the_last_good_state() {
     lab.set_goal(s0.pose.position, Some([q.w, q.i, q.j, q.k])).unwrap();
     let ran = lab.step(5000).unwrap();
     let s = lab.state();
-    assert!(s.diverged, "the plain law at a wrist lock did not diverge in {ran} ticks (peak ratio {})", s.torque_ratio_peak);
+    assert!(
+        s.diverged,
+        "the plain law at a wrist lock did not diverge in {ran} ticks (peak ratio {})",
+        s.torque_ratio_peak
+    );
     assert!(ran < 5000 && s.message.contains("diverged"), "ran {ran} ticks; message '{}'", s.message);
     assert!(s.q.iter().chain(s.dq.iter()).all(|x| x.is_finite()), "the kept state is not finite");
     assert!(s.dq.abs().max() <= puma_lab::sim::MAX_RATE, "the kept state is the bad one");

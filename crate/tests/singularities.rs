@@ -107,3 +107,20 @@ fn rank_losses_of_combined_singularities() {
     let f = SingularityFunctions::new(&ready_pose());
     assert!(f.wrist == 0.0 && f.elbow.abs() < 0.021 && f.head.abs() < 0.021, "ready pose functions {f:?}");
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn functions_from_the_kinematics_equal_the_direct_ones() {
+    use puma_lab::model::puma560::{ALPHA, COS_ALPHA, SIN_ALPHA};
+    for i in 0..6 {
+        assert!(
+            (ALPHA[i].sin() - SIN_ALPHA[i]).abs() < 1e-15 && (ALPHA[i].cos() - COS_ALPHA[i]).abs() < 1e-15
+        );
+    }
+    let mut rng = Rng::new(14);
+    for _ in 0..200 {
+        let q = rng.q();
+        let (a, b) = (SingularityFunctions::new(&q), SingularityFunctions::of(&Kinematics::new(&q)));
+        let err = (a.head - b.head).abs().max((a.elbow - b.elbow).abs()).max((a.wrist - b.wrist).abs());
+        assert!(err < 1e-15, "functions differ by {err:e} at {q:?}");
+    }
+}

@@ -58,6 +58,17 @@ export async function openLab(browser, url, { width = 1280, height = 800, scale 
   return { page, errors };
 }
 
+/** Runs `body({ page, errors })` on a freshly opened lab page and always closes the page afterwards, so
+ *  that no page keeps rendering (SwiftShader shares the machine's two cores) into the next test. */
+export async function withLab(browser, url, options, body) {
+  const lab = await openLab(browser, url, options);
+  try {
+    return await body(lab);
+  } finally {
+    await lab.page.close();
+  }
+}
+
 /** Takes a screenshot, saves it under tests/artifacts/NAME.png, and decodes it. */
 export async function screenshot(page, name) {
   const bytes = await page.screenshot();

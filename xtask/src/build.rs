@@ -37,7 +37,8 @@ pub fn build() -> Result<(), String> {
         .arg(&pkg)
         .arg(&input))?;
     let wasm = pkg.join("puma_lab_bg.wasm");
-    // The features Rust 1.95 enables by default for wasm32-unknown-unknown; wasm-opt must accept them.
+    // The features Rust 1.95 enables by default for wasm32-unknown-unknown, plus SIMD (.cargo/config.toml);
+    // wasm-opt must accept them.
     let features = [
         "--enable-bulk-memory",
         "--enable-mutable-globals",
@@ -45,6 +46,7 @@ pub fn build() -> Result<(), String> {
         "--enable-sign-ext",
         "--enable-reference-types",
         "--enable-multivalue",
+        "--enable-simd",
     ];
     println!("xtask: optimising with wasm-opt -O3 (binaryen from npm)");
     run(Command::new(&wasm_opt).arg("-O3").args(features).arg(&wasm).arg("-o").arg(&wasm))?;

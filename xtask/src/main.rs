@@ -1,9 +1,10 @@
-//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | help`.
+//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | help`.
 //!
 //! Everything a fresh machine of this project's kind lacks is installed on first use: the wasm target,
 //! wasm-bindgen-cli of the exact version in Cargo.lock, the npm packages of `tests/` (playwright-core,
 //! pngjs, binaryen's wasm-opt) and Debian's Chromium.
 
+mod bench;
 mod build;
 mod serve;
 mod setup;
@@ -20,6 +21,7 @@ usage: cargo xtask <command>
         [--no-build]    serve what web/pkg/ already holds
   test                  every check: fmt, clippy (native + wasm), native tests, wasm tests in Node,
                         JS API tests, browser tests; ends with `N passed, M failed`
+  bench                 time the servo tick natively (criterion) and in wasm (Node); energy drift
   help                  this text";
 
 /// The workspace root (the folder above `xtask/`).
@@ -33,6 +35,7 @@ fn main() -> ExitCode {
         Some("build") => build::build(),
         Some("serve") => serve::command(&args[1..]),
         Some("test") => test::command(),
+        Some("bench") => bench::command(),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())

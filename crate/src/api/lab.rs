@@ -49,7 +49,10 @@ fn read_six(arg: &'static str, value: &JsValue) -> Result<Vector6<f64>, InputErr
 }
 
 fn read_bool(arg: &'static str, value: &JsValue) -> Result<bool, InputError> {
-    value.as_bool().ok_or_else(|| InputError::Invalid { arg, reason: format!("must be true or false, got {}", describe(value)) })
+    value.as_bool().ok_or_else(|| InputError::Invalid {
+        arg,
+        reason: format!("must be true or false, got {}", describe(value)),
+    })
 }
 
 fn is_plain_object(value: &JsValue) -> bool {
@@ -63,7 +66,10 @@ fn apply_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputEr
         return Ok(s);
     }
     if !is_plain_object(partial) {
-        return Err(InputError::Invalid { arg: "settings", reason: format!("must be an object, got {}", describe(partial)) });
+        return Err(InputError::Invalid {
+            arg: "settings",
+            reason: format!("must be an object, got {}", describe(partial)),
+        });
     }
     for name in keys(partial) {
         let value = get(partial, &name);
@@ -84,7 +90,10 @@ fn apply_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputEr
                 if !is_plain_object(&value) {
                     return Err(InputError::Invalid {
                         arg: "singularityBound",
-                        reason: format!("must be an object {{ head, elbow, wrist }}, got {}", describe(&value)),
+                        reason: format!(
+                            "must be an object {{ head, elbow, wrist }}, got {}",
+                            describe(&value)
+                        ),
                     });
                 }
                 for part in keys(&value) {
@@ -104,7 +113,13 @@ fn apply_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputEr
                     }
                 }
             }
-            _ => return Err(InputError::UnknownName { arg: "setting", name, allowed: SETTING_NAMES.join(", ") }),
+            _ => {
+                return Err(InputError::UnknownName {
+                    arg: "setting",
+                    name,
+                    allowed: SETTING_NAMES.join(", "),
+                });
+            }
         }
     }
     s.validate()?;
@@ -144,6 +159,18 @@ pub struct JsLab {
     lab: Lab,
 }
 
+impl JsLab {
+    /// The core lab, for the page's frame loop.
+    pub fn core(&self) -> &Lab {
+        &self.lab
+    }
+
+    /// The core lab, mutably, for the page's frame loop.
+    pub fn core_mut(&mut self) -> &mut Lab {
+        &mut self.lab
+    }
+}
+
 #[wasm_bindgen(js_class = Lab)]
 impl JsLab {
     /// A lab at rest at the home (ready) pose in `jhold`, with the defaults overridden by `settings`.
@@ -179,9 +206,15 @@ impl JsLab {
     #[wasm_bindgen(js_name = setMode)]
     pub fn set_mode(&mut self, name: JsValue) -> Result<(), JsError> {
         let mode = match name.as_string() {
-            Some(text) => Mode::from_name(&text)
-                .ok_or(InputError::UnknownName { arg: "mode", name: text, allowed: Mode::names() }),
-            None => Err(InputError::Invalid { arg: "mode", reason: format!("must be a string, got {}", describe(&name)) }),
+            Some(text) => Mode::from_name(&text).ok_or(InputError::UnknownName {
+                arg: "mode",
+                name: text,
+                allowed: Mode::names(),
+            }),
+            None => Err(InputError::Invalid {
+                arg: "mode",
+                reason: format!("must be a string, got {}", describe(&name)),
+            }),
         };
         self.lab.set_mode(mode.map_err(|e| js_error("setMode", &e))?);
         Ok(())
@@ -206,8 +239,11 @@ impl JsLab {
         }
         let position = Vec3::from(read_array::<3>("position", &get(&goal, "position")).map_err(fail)?);
         let orientation = get(&goal, "orientation");
-        let orientation =
-            if orientation.is_undefined() { None } else { Some(read_array::<4>("orientation", &orientation).map_err(fail)?) };
+        let orientation = if orientation.is_undefined() {
+            None
+        } else {
+            Some(read_array::<4>("orientation", &orientation).map_err(fail)?)
+        };
         self.lab.set_goal(position, orientation).map_err(fail)
     }
 

@@ -165,7 +165,9 @@ pub fn command(mode: Mode, d: &Dynamics, target: Target<'_>, s: &Settings, locks
             d.j.transpose() * op_goto(&current(), &d.twist(), goal, s) + d.gravity()
         }
         (Mode::Hold, Target::Pose(goal)) => op_dynamics(d, &op_pd(&current(), &d.twist(), goal, s), s, locks),
-        (Mode::Goto, Target::Pose(goal)) => op_dynamics(d, &op_goto(&current(), &d.twist(), goal, s), s, locks),
+        (Mode::Goto, Target::Pose(goal)) => {
+            op_dynamics(d, &op_goto(&current(), &d.twist(), goal, s), s, locks)
+        }
         (Mode::Track, Target::Trajectory(sample)) => {
             op_dynamics(d, &op_track(&current(), &d.twist(), sample, s), s, locks)
         }

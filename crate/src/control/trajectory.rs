@@ -36,7 +36,11 @@ pub struct Sample {
 fn quintic(tau: f64) -> (f64, f64, f64) {
     let t = tau.clamp(0.0, 1.0);
     let (t2, t3) = (t * t, t * t * t);
-    (10.0 * t3 - 15.0 * t3 * t + 6.0 * t3 * t2, 30.0 * t2 - 60.0 * t3 + 30.0 * t2 * t2, 60.0 * t - 180.0 * t2 + 120.0 * t3)
+    (
+        10.0 * t3 - 15.0 * t3 * t + 6.0 * t3 * t2,
+        30.0 * t2 - 60.0 * t3 + 30.0 * t2 * t2,
+        60.0 * t - 180.0 * t2 + 120.0 * t3,
+    )
 }
 
 impl Trajectory {
@@ -53,7 +57,8 @@ impl Trajectory {
         let angle = rotation.norm();
         let axis = if angle > 0.0 { rotation / angle } else { Vec3::z() };
         let distance = (end_position - start_position).norm();
-        let duration = (PEAK_OVER_AVERAGE * distance / v_max).max(PEAK_OVER_AVERAGE * angle / w_max).max(MIN_DURATION);
+        let duration =
+            (PEAK_OVER_AVERAGE * distance / v_max).max(PEAK_OVER_AVERAGE * angle / w_max).max(MIN_DURATION);
         Self { start_position, end_position, start_orientation, axis, angle, duration }
     }
 

@@ -8,9 +8,10 @@ use super::kinematics::Kinematics;
 use super::puma560::{DOF, GRAVITY, INERTIA, MASS, ROTOR_INERTIA, com_in_link};
 use crate::math::{Joints, MassMatrix, Mat3, Vec3};
 
-/// Link `i`'s inertia about its COM, in its own frame axes [kg·m²].
-fn inertia_in_link(i: usize) -> Mat3 {
-    Mat3::from_diagonal(&Vec3::from(INERTIA[i]))
+/// Link `i`'s principal inertias about its COM, in its own frame axes (the inertia tensor's diagonal;
+/// AKB's products of inertia are zero) [kg·m²].
+fn inertia_in_link(i: usize) -> Vec3 {
+    Vec3::from(INERTIA[i])
 }
 
 /// Whether an inverse-dynamics pass includes gravity.
@@ -50,7 +51,7 @@ pub fn inverse_dynamics(kin: &Kinematics, qd: &Joints, qdd: &Joints, gravity: Gr
         let v_dot_com = omega_dot.cross(&c) + omega.cross(&omega.cross(&c)) + v_dot;
         let inertia = inertia_in_link(i);
         force[i] = MASS[i] * v_dot_com;
-        moment[i] = inertia * omega_dot + omega.cross(&(inertia * omega));
+        moment[i] = inertia.component_mul(&omega_dot) + omega.cross(&inertia.component_mul(&omega));
     }
     // Inward recursion: the force f and moment n that link i−1 exerts on link i, in frame i.
     let mut tau = Joints::zeros();
@@ -93,6 +94,12 @@ pub fn coriolis_and_gravity(kin: &Kinematics, qd: &Joints) -> Joints {
 /// (ω̇ = z_j, v̇_O = o_j × z_j, from rest) needs the spatial force f = M v̇_O + ω̇ × h,
 /// n_O = h × v̇_O + I_O ω̇, and A_ij = z_i · (n_O − o_i × f) for every i ≤ j.
 pub fn mass_matrix(kin: &Kinematics) -> MassMatrix {
+    // Each joint's axis as a spatial (Plücker) motion vector about O: [z_i; o_i × z_i]. Then
+    // A_ij = z_i · (n_O − o_i × f) = z_i · n_O + (o_i × z_i) · f, one 6-D dot product.
+    let axes: [(Vec3, Vec3); DOF] = core::array::from_fn(|i| {
+        let z = kin.z_in_base(i);
+        (z, kin.origin_in_base(i).cross(&z))
+    });
     let mut a = MassMatrix::zeros();
     let mut mass = 0.0;
     let mut first_moment = Vec3::zeros();
@@ -103,15 +110,19 @@ pub fn mass_matrix(kin: &Kinematics) -> MassMatrix {
         let rotation = &base_from_link.rotation;
         mass += MASS[j];
         first_moment += MASS[j] * c;
-        inertia_about_origin += rotation * inertia_in_link(j) * rotation.transpose()
-            + MASS[j] * (Mat3::identity() * c.norm_squared() - c * c.transpose());
+        // R diag(I) Rᵀ = Σ_k I_k r_k r_kᵀ with r_k the link's axes, plus the parallel-axis term.
+        let principal = inertia_in_link(j);
+        for k in 0..3 {
+            let axis = rotation.column(k);
+            inertia_about_origin += principal[k] * axis * axis.transpose();
+        }
+        inertia_about_origin += MASS[j] * (Mat3::identity() * c.norm_squared() - c * c.transpose());
 
-        let z_j = kin.z_in_base(j);
-        let v_dot_origin = kin.origin_in_base(j).cross(&z_j);
+        let (z_j, v_dot_origin) = axes[j];
         let f = mass * v_dot_origin + z_j.cross(&first_moment);
         let n_origin = first_moment.cross(&v_dot_origin) + inertia_about_origin * z_j;
-        for i in 0..=j {
-            let value = kin.z_in_base(i).dot(&(n_origin - kin.origin_in_base(i).cross(&f)));
+        for (i, (z_i, m_i)) in axes.iter().enumerate().take(j + 1) {
+            let value = z_i.dot(&n_origin) + m_i.dot(&f);
             a[(i, j)] = value;
             a[(j, i)] = value;
         }

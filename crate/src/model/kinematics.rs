@@ -1,6 +1,6 @@
 //! Forward kinematics of every frame and the geometric Jacobians of the PUMA 560 (model document).
 
-use super::puma560::{ALPHA, DOF, FLANGE_OFFSET, LINK_A, LINK_D};
+use super::puma560::{COS_ALPHA, DOF, FLANGE_OFFSET, LINK_A, LINK_D, SIN_ALPHA};
 use crate::math::{Jacobian, Joints, Mat3, Transform, Vec3};
 
 /// The link frames at one configuration: the data every other algorithm reads.
@@ -13,12 +13,13 @@ pub struct Kinematics {
     pub parent_from_link: [Transform; DOF],
     /// Each link's frame in the base frame.
     pub base_from_link: [Transform; DOF],
+    /// sin q_i and cos q_i, computed once and shared with the singularity functions.
+    pub sin_q: [f64; DOF],
+    pub cos_q: [f64; DOF],
 }
 
-/// One modified-DH step T(i−1,i) = Rx(α) · Tx(a) · Rz(q) · Tz(d).
-fn modified_dh(alpha: f64, a: f64, d: f64, q: f64) -> Transform {
-    let (sa, ca) = alpha.sin_cos();
-    let (sq, cq) = q.sin_cos();
+/// One modified-DH step T(i−1,i) = Rx(α) · Tx(a) · Rz(q) · Tz(d), from sin and cos of α and q.
+fn modified_dh(sa: f64, ca: f64, a: f64, d: f64, sq: f64, cq: f64) -> Transform {
     Transform {
         rotation: Mat3::new(cq, -sq, 0.0, ca * sq, ca * cq, -sa, sa * sq, sa * cq, ca),
         translation: Vec3::new(a, -sa * d, ca * d),
@@ -28,13 +29,19 @@ fn modified_dh(alpha: f64, a: f64, d: f64, q: f64) -> Transform {
 impl Kinematics {
     /// Forward kinematics of every frame at joint angles `q` [rad].
     pub fn new(q: &Joints) -> Self {
-        let parent_from_link: [Transform; DOF] =
-            core::array::from_fn(|i| modified_dh(ALPHA[i], LINK_A[i], LINK_D[i], q[i]));
+        let mut sin_q = [0.0; DOF];
+        let mut cos_q = [0.0; DOF];
+        for i in 0..DOF {
+            (sin_q[i], cos_q[i]) = q[i].sin_cos();
+        }
+        let parent_from_link: [Transform; DOF] = core::array::from_fn(|i| {
+            modified_dh(SIN_ALPHA[i], COS_ALPHA[i], LINK_A[i], LINK_D[i], sin_q[i], cos_q[i])
+        });
         let mut base_from_link = parent_from_link;
         for i in 1..DOF {
             base_from_link[i] = base_from_link[i - 1].then(&parent_from_link[i]);
         }
-        Self { parent_from_link, base_from_link }
+        Self { parent_from_link, base_from_link, sin_q, cos_q }
     }
 
     /// Joint i's axis z_i in the base frame (0-based i).

@@ -18,6 +18,10 @@ pub const ALPHA: [f64; DOF] = [
     -core::f64::consts::FRAC_PI_2,
     core::f64::consts::FRAC_PI_2,
 ];
+/// sin α_{i−1}, exact (α is 0 or ±π/2, whose floating-point sines and cosines are not exactly 0 and ±1).
+pub const SIN_ALPHA: [f64; DOF] = [0.0, -1.0, 0.0, 1.0, -1.0, 1.0];
+/// cos α_{i−1}, exact.
+pub const COS_ALPHA: [f64; DOF] = [1.0, 0.0, 1.0, 0.0, 0.0, 0.0];
 /// Link length a_{i−1} of joint i [m] (AKB 1986; model document's kinematics table).
 pub const LINK_A: [f64; DOF] = [0.0, 0.0, A2, A3, 0.0, 0.0];
 /// Link offset d_i of joint i [m] (AKB 1986; model document's kinematics table).

@@ -22,10 +22,20 @@ pub struct SingularityFunctions {
 impl SingularityFunctions {
     /// Evaluates the three functions at `q` [rad].
     pub fn new(q: &Joints) -> Self {
-        let c2 = q[1].cos();
+        let (s2, c2) = q[1].sin_cos();
         let (s3, c3) = q[2].sin_cos();
-        let (s23, c23) = (q[1] + q[2]).sin_cos();
-        Self { head: A2 * c2 + A3 * c23 + D4 * s23, elbow: D4 * c3 - A3 * s3, wrist: q[4].sin() }
+        Self::from_sines(s2, c2, s3, c3, q[4].sin())
+    }
+
+    /// The functions from the sines and cosines the kinematics already computed (no trigonometry).
+    pub fn of(kin: &Kinematics) -> Self {
+        let (s, c) = (&kin.sin_q, &kin.cos_q);
+        Self::from_sines(s[1], c[1], s[2], c[2], s[4])
+    }
+
+    fn from_sines(s2: f64, c2: f64, s3: f64, c3: f64, s5: f64) -> Self {
+        let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+        Self { head: A2 * c2 + A3 * c23 + D4 * s23, elbow: D4 * c3 - A3 * s3, wrist: s5 }
     }
 
     /// det J of the wrist-centre Jacobian from the factorised formula a2 · head · elbow · wrist.

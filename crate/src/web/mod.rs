@@ -1,6 +1,7 @@
 //! The page edge: boots the renderer on a canvas and draws frames. The page's JS calls `start`; nothing
 //! here runs on module load, so the same module also loads in Node (no `window` there).
 
+use crate::api::lab::JsLab;
 use crate::camera::OrbitCamera;
 use crate::math::Joints;
 use crate::model::kinematics::Kinematics;
@@ -29,7 +30,13 @@ pub struct View {
     camera: OrbitCamera,
     scene: Scene,
     q: Joints,
+    /// Simulated time owed to the lab from elapsed real time, below one tick [s].
+    owed: f64,
 }
+
+/// The most real time one frame may simulate [s], so that a tab hidden for minutes does not run
+/// thousands of ticks when it returns.
+pub const MAX_FRAME_TIME: f64 = 0.1;
 
 /// Starts the 3D view on `canvas` (WebGPU when available, WebGL2 otherwise).
 #[wasm_bindgen]
@@ -45,6 +52,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         camera: OrbitCamera::default(),
         scene: Scene::default(),
         q: ready_pose(),
+        owed: 0.0,
     })
 }
 
@@ -93,8 +101,22 @@ impl View {
             .collect()
     }
 
-    /// Draws one frame: follows the canvas size, rebuilds the scene, renders. Returns whether it drew.
-    pub fn frame(&mut self) -> bool {
+    /// One animation frame: steps `lab` by `elapsed` real seconds at its servo rate (at most
+    /// `MAX_FRAME_TIME`), then draws its arm. Returns whether a frame was drawn.
+    pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
+        let lab = lab.core_mut();
+        let rate = lab.settings().servo_rate;
+        self.owed += if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
+        let ticks = (self.owed * rate).floor();
+        self.owed -= ticks / rate;
+        // `ticks` ≤ MAX_FRAME_TIME · 10 kHz, far below the step limit.
+        let _ = lab.step(ticks as u32);
+        self.q = lab.sim_state().q;
+        self.draw()
+    }
+
+    /// Draws the current joints without stepping anything. Returns whether a frame was drawn.
+    pub fn draw(&mut self) -> bool {
         let (width, height) = fit_to_css_size(&self.canvas);
         self.gpu.resize(width, height);
         self.scene.build(&Kinematics::new(&self.q));

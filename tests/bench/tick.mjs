@@ -1,0 +1,40 @@
+// Median time per servo tick of the wasm build in Node, for `cargo xtask bench`: many repetitions of
+// 1000 ticks per mode, the median per tick, printed as JSON on the last line.
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const pkg = process.env.PUMA_LAB_PKG || path.join(root, 'web/pkg');
+const lab = await import(path.join(pkg, 'puma_lab.js'));
+lab.initSync({ module: fs.readFileSync(path.join(pkg, 'puma_lab_bg.wasm')) });
+
+const START = [0.3, -0.8, 1.2, 0.5, -0.7, 0.2];
+const TICKS = 1000;
+const REPS = Number(process.env.BENCH_REPS || 300);
+
+function bench(mode) {
+  const l = new lab.Lab();
+  l.reset(START);
+  l.setMode(mode);
+  l.setJointGoal([0.65, -0.45, 0.85, 0.15, -1.05, 0.55]);
+  l.setGoal({ position: [0.45, 0.05, 0.55] });
+  const samples = [];
+  for (let r = 0; r < REPS + 30; r++) {
+    if (r % 50 === 0) l.reset(START); // keep it moving toward the goal, not resting
+    const t = process.hrtime.bigint();
+    l.step(TICKS);
+    const ns = Number(process.hrtime.bigint() - t) / TICKS;
+    if (r >= 30) samples.push(ns); // the first repetitions warm up the JIT tiers
+  }
+  samples.sort((a, b) => a - b);
+  l.free();
+  return { median: samples[samples.length >> 1], p10: samples[Math.floor(samples.length * 0.1)], p90: samples[Math.floor(samples.length * 0.9)] };
+}
+
+const out = {};
+for (const mode of ['float', 'jgoto', 'goto']) {
+  out[mode] = bench(mode);
+  console.log(`wasm (Node ${process.version}) ${mode.padEnd(6)} median ${out[mode].median.toFixed(0)} ns/tick (p10 ${out[mode].p10.toFixed(0)}, p90 ${out[mode].p90.toFixed(0)})`);
+}
+console.log(JSON.stringify(out));

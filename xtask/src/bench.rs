@@ -1,0 +1,78 @@
+//! `cargo xtask bench`: the servo tick natively (criterion) and in wasm (Node), the real-time factor and
+//! the wasm/native ratio, and the integrator's energy drift. Figures, not pass/fail: the README quotes them.
+
+use crate::root;
+use crate::setup::{self, run};
+use std::process::Command;
+
+const MODES: [&str; 3] = ["float", "jgoto", "goto"];
+/// Ticks per criterion iteration (crate/benches/tick.rs).
+const TICKS_PER_ITERATION: f64 = 100.0;
+
+/// The number after `"key":` at or after the first occurrence of `after` in `json`.
+fn number_after(json: &str, after: &str, key: &str) -> Option<f64> {
+    let start = json.find(after)?;
+    let rest = &json[start..];
+    let at = rest.find(&format!("\"{key}\":"))? + key.len() + 3;
+    let text: String = rest[at..]
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+'))
+        .collect();
+    text.parse().ok()
+}
+
+/// Runs every benchmark and prints the table.
+pub fn command() -> Result<(), String> {
+    let root = root();
+    println!("xtask: native ticks (criterion)");
+    run(Command::new("cargo").args(["bench", "-p", "puma-lab", "--bench", "tick"]).current_dir(&root))?;
+    let native: Vec<f64> = MODES
+        .iter()
+        .map(|mode| {
+            let path = root.join(format!("target/criterion/tick/{mode}/new/estimates.json"));
+            let json = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            number_after(&json, "\"median\"", "point_estimate")
+                .map(|ns| ns / TICKS_PER_ITERATION)
+                .ok_or_else(|| format!("no median in {}", path.display()))
+        })
+        .collect::<Result<_, String>>()?;
+
+    crate::build::build()?;
+    println!("xtask: wasm ticks (Node, tests/bench/tick.mjs)");
+    let out = Command::new("node")
+        .arg("tests/bench/tick.mjs")
+        .current_dir(&root)
+        .output()
+        .map_err(|e| format!("cannot run node: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    if !out.status.success() {
+        return Err(format!("the Node benchmark failed:\n{text}{}", String::from_utf8_lossy(&out.stderr)));
+    }
+    let json = text.lines().last().unwrap_or_default();
+    let wasm: Vec<f64> = MODES
+        .iter()
+        .map(|mode| {
+            number_after(json, &format!("\"{mode}\""), "median").ok_or(format!("no {mode} in {json}"))
+        })
+        .collect::<Result<_, String>>()?;
+
+    println!("\nServo tick (model + controller + integration), median over repetitions, this machine:");
+    println!("| mode | native [ns] | wasm in Node [ns] | wasm / native | real-time factor (wasm, 1 kHz) |");
+    println!("|---|---|---|---|---|");
+    for (i, mode) in MODES.iter().enumerate() {
+        println!(
+            "| {mode} | {:.0} | {:.0} | {:.2} | {:.0}× |",
+            native[i],
+            wasm[i],
+            wasm[i] / native[i],
+            1e6 / wasm[i]
+        );
+    }
+    println!("(target: goto at most 1000 ns in wasm)");
+
+    println!("\nxtask: integrator energy drift (crate/examples/energy.rs)");
+    run(Command::new("cargo")
+        .args(["run", "--quiet", "--release", "-p", "puma-lab", "--example", "energy"])
+        .env("PATH", setup::path_with_cargo_bin())
+        .current_dir(&root))
+}
