@@ -2,7 +2,7 @@
 
 use crate::control::Pose;
 use crate::control::modes::{Mode, Target, command};
-use crate::control::singularity::Locks;
+use crate::control::singularity::{Locks, Weights};
 use crate::control::trajectory::Trajectory;
 use crate::error::{InputError, check_range};
 use crate::math::{Joints, Vec3};
@@ -228,7 +228,9 @@ impl Lab {
     fn tick(&mut self) -> bool {
         let s = self.settings;
         let d = Dynamics::new(&self.state, s.rotor_inertia);
-        let locks = self.locks.update(&SingularityFunctions::of(&d.kin), &s.singularity_bound);
+        let functions = SingularityFunctions::of(&d.kin);
+        let locks = self.locks.update(&functions, &s.singularity_bound);
+        let weights = Weights::new(&functions, &s.singularity_bound);
         let sample;
         let target = match self.mode {
             Mode::Float => Target::None,
@@ -239,10 +241,10 @@ impl Lab {
             Mode::Track => {
                 let (plan, start) = self.trajectory.expect("track always has a plan");
                 sample = plan.sample(self.state.time - start);
-                Target::Trajectory(&sample)
+                Target::Trajectory(&sample, &self.goal)
             }
         };
-        let tau_commanded = command(self.mode, &d, target, &s, &locks);
+        let tau_commanded = command(self.mode, &d, target, &s, &locks, &weights);
         let tau = if s.torque_limit {
             tau_commanded.zip_map(&s.torque_limits, |t, limit| t.clamp(-limit, limit))
         } else {
@@ -288,6 +290,19 @@ impl Lab {
     /// The simulator's state (q, q̇, t).
     pub fn sim_state(&self) -> &State {
         &self.state
+    }
+
+    /// Applies the preset called `name`: reset to its start, `goto` mode, its goal.
+    pub fn load_preset(&mut self, name: &str) -> Result<(), InputError> {
+        let all = crate::presets::presets();
+        let Some(preset) = all.iter().find(|p| p.name == name) else {
+            let allowed = all.iter().map(|p| p.name).collect::<Vec<_>>().join(", ");
+            return Err(InputError::UnknownName { arg: "preset", name: name.into(), allowed });
+        };
+        self.reset(Some(preset.q0))?;
+        self.set_mode(Mode::Goto);
+        let q = preset.goal.orientation.quaternion();
+        self.set_goal(preset.goal.position, Some([q.w, q.i, q.j, q.k]))
     }
 
     /// The current mode.

@@ -10,6 +10,7 @@ pub mod error;
 pub mod lab;
 pub mod math;
 pub mod model;
+pub mod presets;
 pub mod scene;
 pub mod settings;
 pub mod sim;

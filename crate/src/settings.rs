@@ -27,10 +27,10 @@ pub struct SingularityBound {
 pub const HYSTERESIS: f64 = 0.25;
 
 impl Default for SingularityBound {
-    /// Head 0.08 m off the base axis, elbow 0.06 m (about 8° from straight), wrist |s5| 0.15 (about 8.6°):
+    /// Head 0.08 m off the base axis, elbow 0.12 m (about 16° from straight), wrist |s5| 0.15 (about 8.6°):
     /// well before the analytic singularities, as the handout asks.
     fn default() -> Self {
-        Self { head: 0.08, elbow: 0.06, wrist: 0.15 }
+        Self { head: 0.08, elbow: 0.12, wrist: 0.15 }
     }
 }
 
@@ -59,6 +59,9 @@ pub struct Settings {
     pub torque_limits: Joints,
     /// Whether OpDynamics handles singularities (true) or is the plain law (false).
     pub singularity_handling: bool,
+    /// Blend the singular and non-singular laws across a band above each bound (true, the lab's
+    /// improvement: no torque jump at a flag switch) or switch on the flags as the handout does (false).
+    pub singularity_blend: bool,
     /// When the controller considers itself in each lock.
     pub singularity_bound: SingularityBound,
     /// Include the reflected rotor inertia G²·Jm in the simulated and the controller's A.
@@ -81,6 +84,7 @@ impl Default for Settings {
             torque_limit: false,
             torque_limits: Joints::from(TORQUE_LIMITS),
             singularity_handling: true,
+            singularity_blend: true,
             singularity_bound: SingularityBound::default(),
             rotor_inertia: true,
         }

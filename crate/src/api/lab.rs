@@ -13,7 +13,7 @@ use nalgebra::Vector6;
 use wasm_bindgen::prelude::*;
 
 /// The names `setSettings` accepts, in `settings()`'s order.
-const SETTING_NAMES: [&str; 13] = [
+const SETTING_NAMES: [&str; 14] = [
     "servoRate",
     "kpJoint",
     "kvJoint",
@@ -25,6 +25,7 @@ const SETTING_NAMES: [&str; 13] = [
     "torqueLimit",
     "torqueLimits",
     "singularityHandling",
+    "singularityBlend",
     "singularityBound",
     "rotorInertia",
 ];
@@ -85,6 +86,7 @@ fn apply_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputEr
             "torqueLimit" => s.torque_limit = read_bool("torqueLimit", &value)?,
             "torqueLimits" => s.torque_limits = Joints::from(read_array::<6>("torqueLimits", &value)?),
             "singularityHandling" => s.singularity_handling = read_bool("singularityHandling", &value)?,
+            "singularityBlend" => s.singularity_blend = read_bool("singularityBlend", &value)?,
             "rotorInertia" => s.rotor_inertia = read_bool("rotorInertia", &value)?,
             "singularityBound" => {
                 if !is_plain_object(&value) {
@@ -139,6 +141,7 @@ fn settings_object(s: &Settings) -> Object {
     set(&out, "torqueLimit", &s.torque_limit.into());
     set(&out, "torqueLimits", &numbers(s.torque_limits.iter()));
     set(&out, "singularityHandling", &s.singularity_handling.into());
+    set(&out, "singularityBlend", &s.singularity_blend.into());
     let bound = Object::new();
     set(&bound, "head", &s.singularity_bound.head.into());
     set(&bound, "elbow", &s.singularity_bound.elbow.into());

@@ -4,7 +4,7 @@
 use super::Pose;
 use super::op_dynamics::op_dynamics;
 use super::orientation::orientation_error;
-use super::singularity::Locks;
+use super::singularity::{Locks, Weights};
 use super::trajectory::Sample;
 use crate::math::{Joints, Vec3};
 use crate::settings::Settings;
@@ -145,12 +145,19 @@ pub enum Target<'a> {
     Joints(&'a Joints),
     /// A wrist-centre pose.
     Pose(&'a Pose),
-    /// A trajectory sample.
-    Trajectory(&'a Sample),
+    /// A trajectory sample, and the trajectory's final goal.
+    Trajectory(&'a Sample, &'a Pose),
 }
 
 /// The torque command of `mode` this tick.
-pub fn command(mode: Mode, d: &Dynamics, target: Target<'_>, s: &Settings, locks: &Locks) -> Joints {
+pub fn command(
+    mode: Mode,
+    d: &Dynamics,
+    target: Target<'_>,
+    s: &Settings,
+    locks: &Locks,
+    weights: &Weights,
+) -> Joints {
     let current = || Pose::of(&d.kin);
     match (mode, target) {
         (Mode::Float, _) => d.gravity(),
@@ -164,12 +171,24 @@ pub fn command(mode: Mode, d: &Dynamics, target: Target<'_>, s: &Settings, locks
         (Mode::NGoto, Target::Pose(goal)) => {
             d.j.transpose() * op_goto(&current(), &d.twist(), goal, s) + d.gravity()
         }
-        (Mode::Hold, Target::Pose(goal)) => op_dynamics(d, &op_pd(&current(), &d.twist(), goal, s), s, locks),
-        (Mode::Goto, Target::Pose(goal)) => {
-            op_dynamics(d, &op_goto(&current(), &d.twist(), goal, s), s, locks)
+        (Mode::Hold, Target::Pose(goal)) => {
+            let here = current();
+            op_dynamics(d, &op_pd(&here, &d.twist(), goal, s), &pose_error(&here, goal), s, locks, weights)
         }
-        (Mode::Track, Target::Trajectory(sample)) => {
-            op_dynamics(d, &op_track(&current(), &d.twist(), sample, s), s, locks)
+        (Mode::Goto, Target::Pose(goal)) => {
+            let here = current();
+            op_dynamics(d, &op_goto(&here, &d.twist(), goal, s), &pose_error(&here, goal), s, locks, weights)
+        }
+        (Mode::Track, Target::Trajectory(sample, goal)) => {
+            let here = current();
+            op_dynamics(
+                d,
+                &op_track(&here, &d.twist(), sample, s),
+                &pose_error(&here, goal),
+                s,
+                locks,
+                weights,
+            )
         }
         // A mode given the wrong kind of target is a bug in the caller (Lab pairs them).
         (mode, target) => panic!("mode {} cannot use target {target:?}", mode.name()),

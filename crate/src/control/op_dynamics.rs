@@ -1,11 +1,11 @@
 //! OpDynamics: the one function every dynamically decoupled operational-space mode calls to turn the
 //! desired acceleration f′ of the wrist centre into joint torques (the handout's `OpDynamics`).
 
-use super::singularity::Locks;
+use super::singularity::{Locks, Weights, get_escape_torque, get_nonsingular_selection};
 use crate::math::{Joints, Mat3};
 use crate::settings::Settings;
 use crate::sim::Dynamics;
-use nalgebra::Vector6;
+use nalgebra::{Matrix6, Vector6};
 
 /// The 3×3 inverse, or the pseudo-inverse when the block is singular to working precision.
 fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
@@ -40,12 +40,96 @@ pub fn op_dynamics_plain(d: &Dynamics, f_prime: &Vector6<f64>) -> Joints {
     d.a * solve_jacobian(d, &(f_prime - bias)) + d.b_plus_g
 }
 
-/// OpDynamics(f′): the torque for a desired wrist-centre acceleration f′ [m/s²; rad/s²], used by every
-/// dynamically decoupled operational-space mode (`hold`, `goto`, `track`).
+/// The handout's singular law for the active `locks` (equations (1)–(3)):
 ///
-/// `settings.singularity_handling` and the active `locks` choose the law; singularity handling replaces
-/// the singular branch here and nowhere else.
-pub fn op_dynamics(d: &Dynamics, f_prime: &Vector6<f64>, settings: &Settings, locks: &Locks) -> Joints {
-    let _ = (settings, locks);
-    op_dynamics_plain(d, f_prime)
+/// J_r = S J (1), Λ_r = (J_r A⁻¹ J_rᵀ)⁻¹ (2),
+/// τ = J_rᵀ Λ_r S (f′ − J̇ q̇) + (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 + b + G (3, with the Coriolis terms kept).
+///
+/// Beyond equation (3) this keeps b and −Λ_r S J̇ q̇, exactly as the plain law does: the controlled n′
+/// directions are then linearised exactly (S ẍ = S f′, up to Ṡ), and with S = I the law *is* the plain
+/// one, which is what makes blending the two continuous. Γ0 needs no b or G of its own ("don't worry about
+/// B or G"); the projection I − J_rᵀ Λ_r J_r A⁻¹ keeps it out of the controlled directions.
+pub fn op_dynamics_singular(
+    d: &Dynamics,
+    f_prime: &Vector6<f64>,
+    dx: &Vector6<f64>,
+    settings: &Settings,
+    locks: &Locks,
+) -> Joints {
+    // (1) The reduced Jacobian, padded to 6×6 with zero rows past n′.
+    let selection = get_nonsingular_selection(&d.kin, locks);
+    let j_r = selection.s * d.j;
+    // (2) Λ_r: invert J_r A⁻¹ J_rᵀ on its n′×n′ block (the padding's identity keeps the 6×6 invertible
+    // and touches nothing, since every padded row of J_r and S is zero).
+    let a_inv_j_r_t = d.solve_a_matrix(&j_r.transpose());
+    let mut m = j_r * a_inv_j_r_t;
+    for k in selection.rows..6 {
+        m[(k, k)] = 1.0;
+    }
+    let lambda_r = match m.cholesky() {
+        Some(factor) => factor.inverse(),
+        // J_r lost rank (a combination the selection does not cover): least squares instead.
+        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
+    };
+    // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
+    let bias = d.kin.bias_acceleration(&d.dq);
+    let gamma_0 = get_escape_torque(d, dx, locks, settings);
+    let task = lambda_r * (selection.s * (f_prime - bias));
+    // (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 = Γ0 − J_rᵀ Λ_r (J_r A⁻¹ Γ0), and J_r A⁻¹ = (A⁻¹ J_rᵀ)ᵀ.
+    let null_space_part = gamma_0 - j_r.transpose() * (lambda_r * (a_inv_j_r_t.transpose() * gamma_0));
+    j_r.transpose() * task + null_space_part + d.b_plus_g
+}
+
+/// OpDynamics(f′): the torque for a desired wrist-centre acceleration f′ [m/s²; rad/s²], used by every
+/// dynamically decoupled operational-space mode (`hold`, `goto`, `track`). `dx` is the pose error to the
+/// goal [m; rad], from which the escape torque picks its direction (see `get_escape_torque`).
+///
+/// - `singularityHandling` off: the plain law, everywhere.
+/// - On, `singularityBlend` off: the handout's switching law. The plain law while no lock flag is set,
+///   else the singular law for the set flags.
+/// - On, blend on (the default): the laws of every subset of locks, blended multilinearly by each lock's
+///   continuous weight (0 outside its band, 1 inside its bound), so the torque never jumps when a flag
+///   switches. Outside every band this is the plain law, bit for bit.
+pub fn op_dynamics(
+    d: &Dynamics,
+    f_prime: &Vector6<f64>,
+    dx: &Vector6<f64>,
+    settings: &Settings,
+    locks: &Locks,
+    weights: &Weights,
+) -> Joints {
+    if !settings.singularity_handling {
+        return op_dynamics_plain(d, f_prime);
+    }
+    if !settings.singularity_blend {
+        return if locks.count() == 0 {
+            op_dynamics_plain(d, f_prime)
+        } else {
+            op_dynamics_singular(d, f_prime, dx, settings, locks)
+        };
+    }
+    let w = [weights.head, weights.elbow, weights.wrist];
+    if w.iter().all(|&x| x == 0.0) {
+        return op_dynamics_plain(d, f_prime);
+    }
+    if w.iter().all(|&x| x == 0.0 || x == 1.0) {
+        let subset = Locks { head: w[0] == 1.0, elbow: w[1] == 1.0, wrist: w[2] == 1.0 };
+        return op_dynamics_singular(d, f_prime, dx, settings, &subset);
+    }
+    let mut tau = Joints::zeros();
+    for bits in 0..8u8 {
+        let inside = [bits & 1 != 0, bits & 2 != 0, bits & 4 != 0];
+        let share: f64 = (0..3).map(|k| if inside[k] { w[k] } else { 1.0 - w[k] }).product();
+        if share == 0.0 {
+            continue;
+        }
+        let subset = Locks { head: inside[0], elbow: inside[1], wrist: inside[2] };
+        let law = if bits == 0 {
+            op_dynamics_plain(d, f_prime)
+        } else {
+            op_dynamics_singular(d, f_prime, dx, settings, &subset)
+        };
+        tau += law * share;
+    }
+    tau
 }

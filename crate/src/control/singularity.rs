@@ -36,3 +36,232 @@ impl Locks {
         usize::from(self.head) + usize::from(self.elbow) + usize::from(self.wrist)
     }
 }
+
+use crate::math::{Joints, Vec3};
+use crate::model::kinematics::Kinematics;
+use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
+use crate::model::singularity::{elbow_direction, head_direction, wrist_direction};
+use crate::settings::Settings;
+use crate::sim::Dynamics;
+use nalgebra::{Matrix6, Vector6};
+
+/// How far above each bound the blend band reaches, relative to the bound: a lock's weight goes from 0
+/// at (1 + BLEND_BAND) · bound to 1 at the bound, and is 1 everywhere inside.
+pub const BLEND_BAND: f64 = 0.5;
+
+/// Continuous weights in [0, 1] of the three locks, from the singularity measures (C¹ smoothstep).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Weights {
+    pub head: f64,
+    pub elbow: f64,
+    pub wrist: f64,
+}
+
+fn weight(value: f64, bound: f64) -> f64 {
+    let t = ((1.0 + BLEND_BAND) * bound - value.abs()) / (BLEND_BAND * bound);
+    let t = t.clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+impl Weights {
+    /// The weights at the functions `f`.
+    pub fn new(f: &SingularityFunctions, bound: &SingularityBound) -> Self {
+        Self {
+            head: weight(f.head, bound.head),
+            elbow: weight(f.elbow, bound.elbow),
+            wrist: weight(f.wrist, bound.wrist),
+        }
+    }
+}
+
+/// An n′×6 selection matrix, stored as a 6×6 whose rows past `rows` are zero.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Selection {
+    pub s: Matrix6<f64>,
+    /// n′ = 6 − the number of active locks.
+    pub rows: usize,
+}
+
+/// The singular directions at `kin`, in the base frame: head y1 and elbow p/|p| (linear), wrist x4
+/// (angular).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SingularDirections {
+    pub head: Vec3,
+    pub elbow: Vec3,
+    pub wrist: Vec3,
+}
+
+impl SingularDirections {
+    /// The directions at `kin` (head from q1, elbow from the wrist centre, wrist from frame 4).
+    pub fn new(kin: &Kinematics) -> Self {
+        let q1 = kin.sin_q[0].atan2(kin.cos_q[0]);
+        Self {
+            head: head_direction(&Joints::new(q1, 0.0, 0.0, 0.0, 0.0, 0.0)),
+            elbow: elbow_direction(kin),
+            wrist: wrist_direction(kin),
+        }
+    }
+}
+
+/// An orthonormal basis of the plane perpendicular to the unit vector `n`, built from a frame axis:
+/// `hint` (not parallel to `n`) projected onto the plane, then n × that.
+fn plane_basis(n: &Vec3, hint: &Vec3) -> [Vec3; 2] {
+    let a = (hint - n * n.dot(hint)).normalize();
+    [a, n.cross(&a)]
+}
+
+/// `get_nonsingular_selection` (handout): rows orthonormal and orthogonal to the singular directions of
+/// the active `locks`, n′ = 6 − their number.
+///
+/// The linear rows are built from frame axes, as the handout hints. Head alone: x1 and z0 (the handout's
+/// example). Elbow alone: the plane perpendicular to p/|p| from y1 and z0. Head and elbow: the one direction
+/// y1 × p/|p|, normalised (p has a component along y1 from the shoulder offset, so the two singular
+/// directions are not orthogonal; the remaining row is orthogonal to both). Wrist: y4 and z4 replace the
+/// angular rows.
+pub fn get_nonsingular_selection(kin: &Kinematics, locks: &Locks) -> Selection {
+    let dirs = SingularDirections::new(kin);
+    let x1 = kin.base_from_link[0].axis(0);
+    let linear: ([Vec3; 3], usize) = match (locks.head, locks.elbow) {
+        (false, false) => ([Vec3::x(), Vec3::y(), Vec3::z()], 3),
+        (true, false) => ([x1, Vec3::z(), Vec3::zeros()], 2),
+        (false, true) => {
+            let [a, b] = plane_basis(&dirs.elbow, &Vec3::z());
+            ([a, b, Vec3::zeros()], 2)
+        }
+        (true, true) => ([dirs.head.cross(&dirs.elbow).normalize(), Vec3::zeros(), Vec3::zeros()], 1),
+    };
+    let angular: ([Vec3; 3], usize) = if locks.wrist {
+        let frame4 = &kin.base_from_link[3];
+        ([frame4.axis(1), frame4.axis(2), Vec3::zeros()], 2)
+    } else {
+        ([Vec3::x(), Vec3::y(), Vec3::z()], 3)
+    };
+    let mut s = Matrix6::zeros();
+    let mut row = 0;
+    for v in &linear.0[..linear.1] {
+        s.fixed_view_mut::<1, 3>(row, 0).copy_from(&v.transpose());
+        row += 1;
+    }
+    for w in &angular.0[..angular.1] {
+        s.fixed_view_mut::<1, 3>(row, 3).copy_from(&w.transpose());
+        row += 1;
+    }
+    Selection { s, rows: row }
+}
+
+/// A displacement [m] beyond which an escape is driven at full strength (the handout's scaling of Δq by
+/// how far Δx points along the singular direction, saturated so that units do not matter).
+const LINEAR_SCALE: f64 = 0.05;
+/// The same for rotations [rad].
+const ANGULAR_SCALE: f64 = 0.2;
+/// Margin kept from a joint limit when choosing which way to turn [rad] (5°).
+const LIMIT_MARGIN: f64 = 5.0 * core::f64::consts::PI / 180.0;
+
+/// Joint rates above this count as "already turning" when choosing a turn's direction [rad/s].
+const TURNING: f64 = 0.05;
+
+/// The turn φ0 + kπ (k = −2..2) that joint `i` should make: aligning an axis with either ±a direction
+/// works, so the shortest turn is taken, except that a joint already turning (|q̇| > TURNING) keeps its
+/// direction (otherwise a goal near ±90° flips the choice back and forth and the joint chatters), and a
+/// turn that would cross the joint's limit is replaced by the next one, going the long way round.
+fn turn_within_limits(q: f64, dq: f64, phi0: f64, i: usize) -> f64 {
+    use core::f64::consts::PI;
+    let base = phi0 - PI * (phi0 / PI).round(); // in [−π/2, π/2]
+    let mut candidates = [base, base - PI, base + PI, base - 2.0 * PI, base + 2.0 * PI];
+    candidates.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+    let keeps_direction =
+        |turn: &f64| dq.abs() <= TURNING || turn.abs() < 1e-9 || turn.signum() == dq.signum();
+    let within = |turn: &f64| (Q_MIN[i] + LIMIT_MARGIN..=Q_MAX[i] - LIMIT_MARGIN).contains(&(q + turn));
+    candidates
+        .iter()
+        .copied()
+        .find(|t| within(t) && keeps_direction(t) && t.abs() <= PI)
+        .or_else(|| candidates.iter().copied().find(within))
+        .unwrap_or(0.0)
+}
+
+/// Δq for each lock (handout, "Finding a joint torque to escape the singularity"), from Δx ≈ f′/kp.
+pub fn escape_displacement(
+    kin: &Kinematics,
+    q: &Joints,
+    dq_now: &Joints,
+    dx: &Vector6<f64>,
+    locks: &Locks,
+) -> Joints {
+    let dirs = SingularDirections::new(kin);
+    let dx_linear = dx.fixed_rows::<3>(0).into_owned();
+    let dx_angular = dx.fixed_rows::<3>(3).into_owned();
+    let mut dq = Joints::zeros();
+    if locks.elbow {
+        // Radial displacement: positive when the goal is farther from the base than the wrist.
+        let radial = dx_linear.dot(&dirs.elbow);
+        let strength = (radial.abs() / LINEAR_SCALE).min(1.0);
+        let straight = elbow_straight_angle();
+        let bend = q[2] - straight;
+        let dq3 = if radial > 0.0 {
+            // Straighten: bring q3 toward atan2(d4, a3), in proportion.
+            -bend * strength
+        } else {
+            // Bend: keep an existing bend's side, or the side it is already bending toward; from rest at
+            // the straight elbow, bend the way that moves q2 (which turns opposite to q3) away from its
+            // nearest limit, with a dead band where both limits are about as far (at q2 = −π/2 they are
+            // exactly as far, and the choice would flip with every micro-motion).
+            let (to_max, to_min) = (Q_MAX[1] - q[1], q[1] - Q_MIN[1]);
+            let side = if bend.abs() > 0.5f64.to_radians() {
+                bend.signum()
+            } else if dq_now[2].abs() > TURNING {
+                dq_now[2].signum()
+            } else if (to_max - to_min).abs() < 10f64.to_radians() || to_max < to_min {
+                1.0
+            } else {
+                -1.0
+            };
+            side * 0.5 * strength
+        };
+        // The handout's Δq2 = −Δq3 has the right sign; the exact null motion of a straight elbow turns the
+        // shoulder by the forearm's share of the arm's length, which spends no torque on joint 2 (with its
+        // 4.75 kg·m² rotor) that the projection would throw away.
+        let forearm = A3.hypot(D4);
+        dq[2] += dq3;
+        dq[1] -= dq3 * forearm / (A2 + forearm);
+    }
+    if locks.head {
+        // Turn q1 so that Δx's horizontal projection lies along ±x1 (perpendicular to y1).
+        let x1 = kin.base_from_link[0].axis(0);
+        let (along, across) = (dx_linear.dot(&x1), dx_linear.dot(&dirs.head));
+        let magnitude = along.hypot(across);
+        if magnitude > 1e-9 {
+            let turn = turn_within_limits(q[0], dq_now[0], across.atan2(along), 0);
+            dq[0] += turn * (across.abs() / LINEAR_SCALE).min(1.0);
+        }
+    }
+    if locks.wrist {
+        // Turn q4 (and q6 the other way) so that the rotation axis's projection on (x4, y4) lies along ±y4.
+        let frame4 = &kin.base_from_link[3];
+        let (a, b) = (dx_angular.dot(&frame4.axis(0)), dx_angular.dot(&frame4.axis(1)));
+        if a.hypot(b) > 1e-9 {
+            let turn = turn_within_limits(q[3], dq_now[3], (-a).atan2(b), 3);
+            let dq4 = turn * (a.abs() / ANGULAR_SCALE).min(1.0);
+            dq[3] += dq4;
+            dq[5] -= dq4;
+        }
+    }
+    dq
+}
+
+/// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax, with Δq the
+/// sum of the locks' escape displacements for the displacement Δx the task still needs.
+///
+/// The handout approximates Δx by f′/kp, which holds for a PD law at rest. Under velocity saturation it
+/// does not: once the arm moves at vMax, f′ = −kv(ẋ − ẋ_d) ≈ 0 and the sign of Δx along a singular
+/// direction is noise, which flips the elbow between bending and straightening every few ticks. So the
+/// caller passes the pose error itself (what f′/kp stands for).
+pub fn get_escape_torque(d: &Dynamics, dx: &Vector6<f64>, locks: &Locks, s: &Settings) -> Joints {
+    let dq = escape_displacement(&d.kin, &d.q, &d.dq, dx, locks);
+    let accel = Joints::from_fn(|i, _| {
+        let (kp, kv, limit) = (s.kp_joint[i], s.kv_joint[i], s.dq_max[i]);
+        let desired = if kv > 0.0 { (kp / kv * dq[i]).clamp(-limit, limit) } else { 0.0 };
+        -kv * (d.dq[i] - desired)
+    });
+    d.a * accel
+}
