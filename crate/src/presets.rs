@@ -43,7 +43,7 @@ pub fn presets() -> Vec<Preset> {
     let straight = elbow_straight_angle();
     let head_q2 = head_lock_q2(0.9);
     let head_elbow_q2 = head_lock_q2(straight);
-    let far = Joints::new(0.3, -0.8, 1.2, 0.5, -0.7, 0.2);
+    let far = Joints::new(0.3, -0.8, 0.9, 0.5, -0.7, 0.2);
     let head = Joints::new(0.2, head_q2, 0.9, 0.3, 0.8, 0.2);
     let elbow = Joints::new(0.2, -0.6, straight, 0.3, 0.8, 0.2);
     let wrist = Joints::new(0.3, -0.8, 1.2, 0.5, 0.0, 0.2);

@@ -119,3 +119,26 @@ fn bias_acceleration_equals_finite_difference_of_j_times_qd() {
         assert!(err < 1e-7, "J̇q̇ vs finite differences at q={q:?} qd={qd:?}: error {err:e}");
     }
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn structured_rotations_equal_the_matrices() {
+    let mut rng = Rng::new(16);
+    for _ in 0..100 {
+        let kin = Kinematics::new(&rng.q());
+        let v = rng.joints(1.0).fixed_rows::<3>(0).into_owned();
+        for i in 0..6 {
+            let r = kin.parent_from_link[i].rotation;
+            assert!((kin.to_parent(i, &v) - r * v).norm() < 1e-15, "to_parent({i})");
+            assert!((kin.to_link(i, &v) - r.transpose() * v).norm() < 1e-15, "to_link({i})");
+            let chained = if i == 0 {
+                kin.parent_from_link[0]
+            } else {
+                kin.base_from_link[i - 1].then(&kin.parent_from_link[i])
+            };
+            assert!(
+                (chained.rotation - kin.base_from_link[i].rotation).norm() < 1e-14,
+                "base_from_link[{i}] rotation"
+            );
+        }
+    }
+}

@@ -9,19 +9,27 @@ const pkg = process.env.PUMA_LAB_PKG || path.join(root, 'web/pkg');
 const lab = await import(path.join(pkg, 'puma_lab.js'));
 lab.initSync({ module: fs.readFileSync(path.join(pkg, 'puma_lab_bg.wasm')) });
 
-const START = [0.3, -0.8, 1.2, 0.5, -0.7, 0.2];
+const START = [0.3, -0.8, 0.9, 0.5, -0.7, 0.2];
 const TICKS = 1000;
 const REPS = Number(process.env.BENCH_REPS || 300);
 
-function bench(mode) {
-  const l = new lab.Lab();
+/** A lab moving toward its goal; 'goto-singular' is goto from the ready pose (all three locks). */
+function start(l, mode) {
+  if (mode === 'goto-singular') {
+    l.loadPreset('ready-all-three');
+    return;
+  }
   l.reset(START);
   l.setMode(mode);
   l.setJointGoal([0.65, -0.45, 0.85, 0.15, -1.05, 0.55]);
   l.setGoal({ position: [0.45, 0.05, 0.55] });
+}
+
+function bench(mode) {
+  const l = new lab.Lab();
   const samples = [];
   for (let r = 0; r < REPS + 30; r++) {
-    if (r % 50 === 0) l.reset(START); // keep it moving toward the goal, not resting
+    if (r % 2 === 0) start(l, mode); // keep it moving toward the goal (2000 ticks), not resting
     const t = process.hrtime.bigint();
     l.step(TICKS);
     const ns = Number(process.hrtime.bigint() - t) / TICKS;
@@ -33,8 +41,8 @@ function bench(mode) {
 }
 
 const out = {};
-for (const mode of ['float', 'jgoto', 'goto']) {
+for (const mode of ['float', 'jgoto', 'goto', 'goto-singular']) {
   out[mode] = bench(mode);
-  console.log(`wasm (Node ${process.version}) ${mode.padEnd(6)} median ${out[mode].median.toFixed(0)} ns/tick (p10 ${out[mode].p10.toFixed(0)}, p90 ${out[mode].p90.toFixed(0)})`);
+  console.log(`wasm (Node ${process.version}) ${mode.padEnd(13)} median ${out[mode].median.toFixed(0)} ns/tick (p10 ${out[mode].p10.toFixed(0)}, p90 ${out[mode].p90.toFixed(0)})`);
 }
 console.log(JSON.stringify(out));

@@ -5,7 +5,8 @@ use crate::root;
 use crate::setup::{self, run};
 use std::process::Command;
 
-const MODES: [&str; 3] = ["float", "jgoto", "goto"];
+/// The benchmarked cases: three modes far from singularities, and `goto` inside all three locks.
+const MODES: [&str; 4] = ["float", "jgoto", "goto", "goto-singular"];
 /// Ticks per criterion iteration (crate/benches/tick.rs).
 const TICKS_PER_ITERATION: f64 = 100.0;
 
@@ -68,7 +69,9 @@ pub fn command() -> Result<(), String> {
             1e6 / wasm[i]
         );
     }
-    println!("(target: goto at most 1000 ns in wasm)");
+    println!(
+        "(target: goto at most 1000 ns in wasm; goto-singular is goto in all three locks, the singular law)"
+    );
 
     println!("\nxtask: integrator energy drift (crate/examples/energy.rs)");
     run(Command::new("cargo")

@@ -1,4 +1,4 @@
-//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | help`.
+//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios | help`.
 //!
 //! Everything a fresh machine of this project's kind lacks is installed on first use: the wasm target,
 //! wasm-bindgen-cli of the exact version in Cargo.lock, the npm packages of `tests/` (playwright-core,
@@ -6,6 +6,7 @@
 
 mod bench;
 mod build;
+mod scenarios;
 mod serve;
 mod setup;
 mod test;
@@ -22,6 +23,7 @@ usage: cargo xtask <command>
   test                  every check: fmt, clippy (native + wasm), native tests, wasm tests in Node,
                         JS API tests, browser tests; ends with `N passed, M failed`
   bench                 time the servo tick natively (criterion) and in wasm (Node); energy drift
+  scenarios             run every preset with handling on and off; write the table into README.md
   help                  this text";
 
 /// The workspace root (the folder above `xtask/`).
@@ -36,6 +38,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::command(&args[1..]),
         Some("test") => test::command(),
         Some("bench") => bench::command(),
+        Some("scenarios") => scenarios::command(),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())

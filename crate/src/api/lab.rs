@@ -286,10 +286,46 @@ impl JsLab {
         set(&locks, "elbow", &s.singularities.elbow.into());
         set(&locks, "wrist", &s.singularities.wrist.into());
         set(&out, "singularities", &locks);
+        let f = crate::model::singularity::SingularityFunctions::new(&s.q);
+        let measures = Object::new();
+        set(&measures, "head", &f.head.into());
+        set(&measures, "elbow", &f.elbow.into());
+        set(&measures, "wrist", &f.wrist.into());
+        set(&out, "singularityFunctions", &measures);
+        set(&out, "nPrime", &(6 - s.singularities.count() as u32).into());
         set(&out, "torqueRatioPeak", &s.torque_ratio_peak.into());
         set(&out, "diverged", &s.diverged.into());
         set(&out, "message", &s.message.into());
         out
+    }
+
+    /// The named scenarios: `[{ name, description, q0, position, orientation }]`.
+    pub fn presets() -> Array {
+        crate::presets::presets()
+            .iter()
+            .map(|p| {
+                let out = Object::new();
+                set(&out, "name", &p.name.into());
+                set(&out, "description", &p.description.into());
+                set(&out, "q0", &numbers(p.q0.iter()));
+                set(&out, "position", &numbers(p.goal.position.iter()));
+                set(&out, "orientation", &quaternion_array(&p.goal.orientation));
+                JsValue::from(out)
+            })
+            .collect()
+    }
+
+    /// Applies the preset called `name`: reset to its start, `goto` mode, its goal.
+    #[wasm_bindgen(js_name = loadPreset)]
+    pub fn load_preset(&mut self, name: JsValue) -> Result<(), JsError> {
+        let fail = |e: InputError| js_error("loadPreset", &e);
+        let Some(name) = name.as_string() else {
+            return Err(fail(InputError::Invalid {
+                arg: "name",
+                reason: format!("must be a string, got {}", describe(&name)),
+            }));
+        };
+        self.lab.load_preset(&name).map_err(fail)
     }
 
     /// The names of every mode.

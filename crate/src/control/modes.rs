@@ -108,8 +108,8 @@ pub fn pose_error(current: &Pose, goal: &Pose) -> Vector6<f64> {
 }
 
 /// Operational-space PD f′ = kp e − kv ẋ, with e the pose error (position, then orientation).
-pub fn op_pd(current: &Pose, twist: &Vector6<f64>, goal: &Pose, s: &Settings) -> Vector6<f64> {
-    s.kp_op.component_mul(&pose_error(current, goal)) - s.kv_op.component_mul(twist)
+pub fn op_pd(error: &Vector6<f64>, twist: &Vector6<f64>, s: &Settings) -> Vector6<f64> {
+    s.kp_op.component_mul(error) - s.kv_op.component_mul(twist)
 }
 
 /// Clips a vector's length to `limit`.
@@ -120,10 +120,9 @@ fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
 
 /// Velocity-saturated operational-space command f′ = −kv(ẋ − ẋ_d): ẋ_d = (kp/kv) e with its linear part
 /// clipped to vMax and its angular part to wMax.
-pub fn op_goto(current: &Pose, twist: &Vector6<f64>, goal: &Pose, s: &Settings) -> Vector6<f64> {
-    let error = pose_error(current, goal);
+pub fn op_goto(error: &Vector6<f64>, twist: &Vector6<f64>, s: &Settings) -> Vector6<f64> {
     let ratio = Vector6::from_fn(|i, _| if s.kv_op[i] > 0.0 { s.kp_op[i] / s.kv_op[i] } else { 0.0 });
-    let (v_desired, w_desired) = split(&ratio.component_mul(&error));
+    let (v_desired, w_desired) = split(&ratio.component_mul(error));
     let desired = join(clip_norm(v_desired, s.v_max), clip_norm(w_desired, s.w_max));
     -s.kv_op.component_mul(&(twist - desired))
 }
@@ -166,18 +165,18 @@ pub fn command(
         (Mode::JHold, Target::Joints(q)) => d.a * joint_pd(d, q, s) + d.b_plus_g,
         (Mode::JGoto, Target::Joints(q)) => d.a * joint_goto(d, q, s) + d.b_plus_g,
         (Mode::NHold, Target::Pose(goal)) => {
-            d.j.transpose() * op_pd(&current(), &d.twist(), goal, s) + d.gravity()
+            d.j.transpose() * op_pd(&pose_error(&current(), goal), &d.twist(), s) + d.gravity()
         }
         (Mode::NGoto, Target::Pose(goal)) => {
-            d.j.transpose() * op_goto(&current(), &d.twist(), goal, s) + d.gravity()
+            d.j.transpose() * op_goto(&pose_error(&current(), goal), &d.twist(), s) + d.gravity()
         }
         (Mode::Hold, Target::Pose(goal)) => {
-            let here = current();
-            op_dynamics(d, &op_pd(&here, &d.twist(), goal, s), &pose_error(&here, goal), s, locks, weights)
+            let error = pose_error(&current(), goal);
+            op_dynamics(d, &op_pd(&error, &d.twist(), s), &error, s, locks, weights)
         }
         (Mode::Goto, Target::Pose(goal)) => {
-            let here = current();
-            op_dynamics(d, &op_goto(&here, &d.twist(), goal, s), &pose_error(&here, goal), s, locks, weights)
+            let error = pose_error(&current(), goal);
+            op_dynamics(d, &op_goto(&error, &d.twist(), s), &error, s, locks, weights)
         }
         (Mode::Track, Target::Trajectory(sample, goal)) => {
             let here = current();

@@ -39,12 +39,10 @@ pub fn inverse_dynamics(kin: &Kinematics, qd: &Joints, qdd: &Joints, gravity: Gr
     let mut force = [Vec3::zeros(); DOF];
     let mut moment = [Vec3::zeros(); DOF];
     for i in 0..DOF {
-        let parent_from_link = &kin.parent_from_link[i];
-        let link_from_parent = parent_from_link.rotation.transpose();
-        let p = &parent_from_link.translation;
-        let omega_parent_in_link = link_from_parent * omega;
-        let v_dot_link = link_from_parent * (omega_dot.cross(p) + omega.cross(&omega.cross(p)) + v_dot);
-        omega_dot = link_from_parent * omega_dot + omega_parent_in_link.cross(&(z * qd[i])) + z * qdd[i];
+        let p = &kin.parent_from_link[i].translation;
+        let omega_parent_in_link = kin.to_link(i, &omega);
+        let v_dot_link = kin.to_link(i, &(omega_dot.cross(p) + omega.cross(&omega.cross(p)) + v_dot));
+        omega_dot = kin.to_link(i, &omega_dot) + omega_parent_in_link.cross(&(z * qd[i])) + z * qdd[i];
         omega = omega_parent_in_link + z * qd[i];
         v_dot = v_dot_link;
         let c = com_in_link(i);
@@ -59,9 +57,8 @@ pub fn inverse_dynamics(kin: &Kinematics, qd: &Joints, qdd: &Joints, gravity: Gr
     let mut n = Vec3::zeros();
     for i in (0..DOF).rev() {
         let (f_child, n_child) = if i + 1 < DOF {
-            let link_from_child = &kin.parent_from_link[i + 1];
-            let f_child = link_from_child.rotation * f;
-            (f_child, link_from_child.rotation * n + link_from_child.translation.cross(&f_child))
+            let f_child = kin.to_parent(i + 1, &f);
+            (f_child, kin.to_parent(i + 1, &n) + kin.parent_from_link[i + 1].translation.cross(&f_child))
         } else {
             (Vec3::zeros(), Vec3::zeros())
         };

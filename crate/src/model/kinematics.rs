@@ -26,7 +26,46 @@ fn modified_dh(sa: f64, ca: f64, a: f64, d: f64, sq: f64, cq: f64) -> Transform 
     }
 }
 
+/// Rx(α_{i−1}) w for joint i (0-based): α is 0 or ±π/2, so the rotation is a signed swap of y and z.
+#[inline]
+fn rx(i: usize, w: Vec3) -> Vec3 {
+    if SIN_ALPHA[i] > 0.5 {
+        Vec3::new(w.x, -w.z, w.y)
+    } else if SIN_ALPHA[i] < -0.5 {
+        Vec3::new(w.x, w.z, -w.y)
+    } else {
+        w
+    }
+}
+
+/// Rx(α_{i−1})ᵀ v for joint i (0-based).
+#[inline]
+fn rx_transpose(i: usize, v: Vec3) -> Vec3 {
+    if SIN_ALPHA[i] > 0.5 {
+        Vec3::new(v.x, v.z, -v.y)
+    } else if SIN_ALPHA[i] < -0.5 {
+        Vec3::new(v.x, -v.z, v.y)
+    } else {
+        v
+    }
+}
+
 impl Kinematics {
+    /// `parent_from_link[i].rotation * v` without a matrix product: R = Rx(α) Rz(q).
+    #[inline]
+    pub fn to_parent(&self, i: usize, v: &Vec3) -> Vec3 {
+        let (s, c) = (self.sin_q[i], self.cos_q[i]);
+        rx(i, Vec3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z))
+    }
+
+    /// `parent_from_link[i].rotation.transpose() * v` without a matrix product: Rᵀ = Rz(q)ᵀ Rx(α)ᵀ.
+    #[inline]
+    pub fn to_link(&self, i: usize, v: &Vec3) -> Vec3 {
+        let (s, c) = (self.sin_q[i], self.cos_q[i]);
+        let u = rx_transpose(i, *v);
+        Vec3::new(c * u.x + s * u.y, -s * u.x + c * u.y, u.z)
+    }
+
     /// Forward kinematics of every frame at joint angles `q` [rad].
     pub fn new(q: &Joints) -> Self {
         let mut sin_q = [0.0; DOF];
@@ -39,7 +78,21 @@ impl Kinematics {
         });
         let mut base_from_link = parent_from_link;
         for i in 1..DOF {
-            base_from_link[i] = base_from_link[i - 1].then(&parent_from_link[i]);
+            // R_{0,i} = R_{0,i−1} Rx(α) Rz(q): Rx permutes (and negates) the previous columns, Rz mixes
+            // the first two; 12 products instead of a 27-product matrix multiplication.
+            let prev = base_from_link[i - 1];
+            let (r0, r1, r2) = (prev.axis(0), prev.axis(1), prev.axis(2));
+            let (m1, m2) = if SIN_ALPHA[i] > 0.5 {
+                (r2, -r1)
+            } else if SIN_ALPHA[i] < -0.5 {
+                (-r2, r1)
+            } else {
+                (r1, r2)
+            };
+            let (sq, cq) = (sin_q[i], cos_q[i]);
+            let rotation = Mat3::from_columns(&[r0 * cq + m1 * sq, m1 * cq - r0 * sq, m2]);
+            let translation = prev.rotation * parent_from_link[i].translation + prev.translation;
+            base_from_link[i] = Transform { rotation, translation };
         }
         Self { parent_from_link, base_from_link, sin_q, cos_q }
     }
