@@ -33,7 +33,27 @@ async function boot() {
     document.body.dataset.ready = '1';
     return;
   }
-  window.labView = { backend: view.backend, view, frameStats };
+  /** Canvas-relative CSS pixels → client pixels. */
+  const toClient = ([x, y]) => {
+    const rect = canvas.getBoundingClientRect();
+    return [x + rect.left, y + rect.top];
+  };
+  const gizmoHandles = () => {
+    const local = view.gizmoHandles();
+    return Object.fromEntries(Object.entries(local).map(([name, xy]) => [name, toClient(xy)]));
+  };
+  window.labView = { backend: view.backend, view, frameStats, gizmoHandles };
+
+  // DOM events become commands for the next frame (the frame loop is one-way).
+  canvas.addEventListener('pointerdown', (e) => {
+    canvas.setPointerCapture(e.pointerId);
+    view.pointerDown(e.pointerId, e.offsetX, e.offsetY, e.button, e.shiftKey);
+  });
+  canvas.addEventListener('pointermove', (e) => view.pointerMove(e.pointerId, e.offsetX, e.offsetY));
+  for (const type of ['pointerup', 'pointercancel']) canvas.addEventListener(type, (e) => view.pointerUp(e.pointerId));
+  canvas.addEventListener('wheel', (e) => { e.preventDefault(); view.wheel(e.deltaY); }, { passive: false });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  document.getElementById('reset-view').addEventListener('click', () => view.resetView());
   status.textContent = `Rendering with ${view.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
   let last = performance.now();
   let first = true;

@@ -71,3 +71,62 @@ impl OrbitCamera {
         Some([(x + 1.0) * 0.5 * width, (1.0 - y) * 0.5 * height])
     }
 }
+
+/// A ray in the base frame: origin and unit direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ray {
+    pub origin: Vec3,
+    pub direction: Vec3,
+}
+
+impl Ray {
+    /// The point at distance `t` along the ray.
+    pub fn at(&self, t: f64) -> Vec3 {
+        self.origin + self.direction * t
+    }
+}
+
+/// The pitch range of the orbit (just short of straight up or down) [rad].
+const MAX_PITCH: f64 = 1.5;
+/// Orbit speed [rad per pixel dragged].
+const ORBIT_PER_PIXEL: f64 = 0.008;
+
+impl OrbitCamera {
+    /// The camera's right, up and forward axes in the base frame.
+    fn axes(&self) -> (Vec3, Vec3, Vec3) {
+        let forward = (self.target - self.eye()).normalize();
+        let right = forward.cross(&Vec3::z()).normalize();
+        (right, right.cross(&forward), forward)
+    }
+
+    /// Orbits by a pointer drag of (dx, dy) pixels: right drags turn the view about z0, down drags tilt it.
+    pub fn orbit(&mut self, dx: f64, dy: f64) {
+        self.yaw -= dx * ORBIT_PER_PIXEL;
+        self.pitch = (self.pitch + dy * ORBIT_PER_PIXEL).clamp(-MAX_PITCH, MAX_PITCH);
+    }
+
+    /// Pans by a drag of (dx, dy) pixels in a viewport `height` pixels tall: the target follows the pointer.
+    pub fn pan(&mut self, dx: f64, dy: f64, height: f64) {
+        let (right, up, _) = self.axes();
+        let meters_per_pixel = 2.0 * self.distance * (0.5 * self.fov_y).tan() / height.max(1.0);
+        self.target += (-right * dx + up * dy) * meters_per_pixel;
+    }
+
+    /// Zooms by `factor` (> 1 moves away), within 0.3 m and 20 m.
+    pub fn zoom(&mut self, factor: f64) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance * factor).clamp(0.3, 20.0);
+        }
+    }
+
+    /// The ray from the eye through pixel (x, y) of a `width` × `height` viewport (top-left origin).
+    pub fn ray(&self, x: f64, y: f64, width: f64, height: f64) -> Ray {
+        let (right, up, forward) = self.axes();
+        let tan = (0.5 * self.fov_y).tan();
+        let aspect = width / height.max(1.0);
+        let ndc_x = 2.0 * x / width.max(1.0) - 1.0;
+        let ndc_y = 1.0 - 2.0 * y / height.max(1.0);
+        let direction = (forward + right * (ndc_x * tan * aspect) + up * (ndc_y * tan)).normalize();
+        Ray { origin: self.eye(), direction }
+    }
+}

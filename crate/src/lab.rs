@@ -305,6 +305,21 @@ impl Lab {
         self.set_goal(preset.goal.position, Some([q.w, q.i, q.j, q.k]))
     }
 
+    /// The operational-space goal.
+    pub fn goal(&self) -> &Pose {
+        &self.goal
+    }
+
+    /// The joint-space goal [rad].
+    pub fn joint_goal(&self) -> &Joints {
+        &self.joint_goal
+    }
+
+    /// The locks the controller considers itself in.
+    pub fn locks(&self) -> Locks {
+        self.locks
+    }
+
     /// The current mode.
     pub fn mode(&self) -> Mode {
         self.mode

@@ -7,6 +7,7 @@ pub mod api;
 pub mod camera;
 pub mod control;
 pub mod error;
+pub mod gizmo;
 pub mod lab;
 pub mod math;
 pub mod model;

@@ -3,7 +3,10 @@
 //! Like MuJoCo's `mjv_updateScene`, this is pure data (solids and coloured line segments in the base
 //! frame); the renderer only turns it into GPU buffers. Sizes are proportioned from the model's lengths.
 
-use crate::math::{Mat3, Transform, Vec3};
+use crate::control::Pose;
+use crate::control::singularity::{Locks, SingularDirections};
+use crate::gizmo::{Gizmo, Handle, PLANE, RING};
+use crate::math::{Joints, Mat3, Transform, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{D2, D3};
 
@@ -174,24 +177,178 @@ pub fn floor_grid(n: i32, spacing: f64) -> impl Iterator<Item = Line> {
     })
 }
 
+/// What the view draws on top of the arm, chosen by the page's state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Overlays<'a> {
+    /// The operational-space goal, drawn as a frame with the gizmo around it.
+    pub gizmo: Option<GizmoView>,
+    /// The joint goal, drawn as a translucent ghost arm (joint-space modes).
+    pub ghost: Option<Joints>,
+    /// The locks the controller is in: their singular directions are drawn at the wrist.
+    pub locks: Locks,
+    /// Recent wrist-centre positions, oldest first.
+    pub trail: &'a [Vec3],
+}
+
+/// The gizmo as drawn: where, how big, which handle the pointer is over, and whether the goal is reachable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GizmoView {
+    pub goal: Pose,
+    pub gizmo: Gizmo,
+    pub hovered: Option<Handle>,
+    pub reachable: bool,
+}
+
+/// Singular-direction colours: head (magenta), elbow (orange), wrist (cyan).
+pub const HEAD_COLOR: Color = [0.95, 0.25, 0.85];
+pub const ELBOW_COLOR: Color = [1.0, 0.55, 0.1];
+pub const WRIST_COLOR: Color = [0.1, 0.85, 1.0];
+/// The highlight of the handle under the pointer.
+pub const HOVER_COLOR: Color = [1.0, 0.92, 0.3];
+/// The gizmo's colour when the goal is out of reach.
+pub const UNREACHABLE_COLOR: Color = [0.55, 0.55, 0.58];
+const TRAIL_COLOR: Color = [0.95, 0.7, 0.25];
+
+/// A circle of `segments` lines about `axis` (unit) through `center`, of `radius`.
+fn ring(center: Vec3, axis: &Vec3, radius: f64, segments: usize, color: Color) -> impl Iterator<Item = Line> {
+    let helper = if axis.x.abs() < 0.9 { Vec3::x() } else { Vec3::y() };
+    let a = axis.cross(&helper).normalize();
+    let b = axis.cross(&a);
+    let at = move |k: usize| {
+        let t = core::f64::consts::TAU * k as f64 / segments as f64;
+        center + (a * t.cos() + b * t.sin()) * radius
+    };
+    (0..segments).map(move |k| Line { from: at(k), to: at(k + 1), color })
+}
+
 /// Everything drawn in one frame, in the base frame. The vectors are cleared and refilled each frame,
 /// so after the first frame building a scene allocates nothing.
 #[derive(Clone, Debug, Default)]
 pub struct Scene {
-    /// Lit solids.
+    /// Lit, opaque solids.
     pub solids: Vec<Cylinder>,
-    /// Coloured line segments.
+    /// Translucent solids (the joint-goal ghost), drawn after the opaque ones.
+    pub ghost: Vec<Cylinder>,
+    /// Solids drawn on top of everything (the gizmo, singular directions).
+    pub overlay: Vec<Cylinder>,
+    /// Depth-tested line segments.
     pub lines: Vec<Line>,
+    /// Line segments drawn on top of everything.
+    pub overlay_lines: Vec<Line>,
 }
 
 impl Scene {
     /// Refills the scene for the arm at `kin`: the arm, the floor grid, the base and wrist frames.
     pub fn build(&mut self, kin: &Kinematics) {
+        self.build_with(kin, &Overlays::default());
+    }
+
+    /// Refills the scene for the arm at `kin` with `overlays`.
+    pub fn build_with(&mut self, kin: &Kinematics, overlays: &Overlays<'_>) {
         self.solids.clear();
+        self.ghost.clear();
+        self.overlay.clear();
         self.lines.clear();
+        self.overlay_lines.clear();
         self.solids.extend(ArmSolids::new(kin).all());
         self.lines.extend(floor_grid(10, 0.1));
         self.lines.extend(frame_axes(&Transform::identity(), 0.25));
         self.lines.extend(frame_axes(&kin.base_from_link[5], 0.15));
+        self.lines.extend(overlays.trail.windows(2).map(|w| Line {
+            from: w[0],
+            to: w[1],
+            color: TRAIL_COLOR,
+        }));
+        if let Some(q) = overlays.ghost {
+            self.ghost.extend(ArmSolids::new(&Kinematics::new(&q)).all());
+        }
+        if let Some(view) = overlays.gizmo {
+            self.add_gizmo(&view);
+        }
+        self.add_singular_directions(kin, &overlays.locks);
+    }
+
+    fn add_gizmo(&mut self, view: &GizmoView) {
+        let (c, size) = (view.gizmo.center, view.gizmo.size);
+        let color = |handle: Handle, base: Color| {
+            if view.hovered == Some(handle) {
+                HOVER_COLOR
+            } else if view.reachable {
+                base
+            } else {
+                UNREACHABLE_COLOR
+            }
+        };
+        let goal_frame =
+            Transform { rotation: *view.goal.orientation.to_rotation_matrix().matrix(), translation: c };
+        self.overlay_lines.extend(frame_axes(&goal_frame, 0.6 * size));
+        for (i, &base_color) in AXIS_COLORS.iter().enumerate() {
+            let u = Vec3::ith(i, 1.0);
+            let axis_color = color(Handle::Axis(i), base_color);
+            self.overlay.push(Cylinder::between(
+                c + u * (0.15 * size),
+                c + u * (0.82 * size),
+                0.022 * size,
+                axis_color,
+            ));
+            self.overlay.push(Cylinder::between(
+                c + u * (0.82 * size),
+                c + u * size,
+                0.06 * size,
+                axis_color,
+            ));
+            let (a, b) = (Vec3::ith((i + 1) % 3, 1.0), Vec3::ith((i + 2) % 3, 1.0));
+            let (lo, hi) = (PLANE.0 * size, PLANE.1 * size);
+            let corners =
+                [c + a * lo + b * lo, c + a * hi + b * lo, c + a * hi + b * hi, c + a * lo + b * hi];
+            let plane_color = color(Handle::Plane(i), base_color);
+            self.overlay_lines.extend((0..4).map(|k| Line {
+                from: corners[k],
+                to: corners[(k + 1) % 4],
+                color: plane_color,
+            }));
+            self.overlay_lines.extend(ring(c, &u, RING * size, 64, color(Handle::Ring(i), base_color)));
+        }
+        // The centre: where the wrist is asked to go.
+        self.overlay.push(Cylinder::centered(
+            c,
+            Vec3::z(),
+            0.09 * size,
+            0.06 * size,
+            if view.reachable { [0.95; 3] } else { UNREACHABLE_COLOR },
+        ));
+    }
+
+    fn add_singular_directions(&mut self, kin: &Kinematics, locks: &Locks) {
+        let p = kin.p_wrist_in_base();
+        let dirs = SingularDirections::new(kin);
+        let mut double_arrow = |u: Vec3, color: Color| {
+            self.overlay.push(Cylinder::between(p - u * 0.16, p + u * 0.16, 0.007, color));
+            for sign in [1.0, -1.0] {
+                self.overlay.push(Cylinder::between(
+                    p + u * (sign * 0.16),
+                    p + u * (sign * 0.2),
+                    0.018,
+                    color,
+                ));
+            }
+        };
+        if locks.head {
+            double_arrow(dirs.head, HEAD_COLOR);
+        }
+        if locks.elbow {
+            double_arrow(dirs.elbow, ELBOW_COLOR);
+        }
+        if locks.wrist {
+            // Rotation about x4: a ring around the axis, and the axis itself.
+            self.overlay_lines.extend(ring(p, &dirs.wrist, 0.09, 48, WRIST_COLOR));
+            self.overlay_lines.extend(ring(p, &dirs.wrist, 0.095, 48, WRIST_COLOR));
+            self.overlay.push(Cylinder::between(
+                p - dirs.wrist * 0.14,
+                p + dirs.wrist * 0.14,
+                0.006,
+                WRIST_COLOR,
+            ));
+        }
     }
 }

@@ -50,3 +50,45 @@ fn camera_projects_the_target_to_the_centre_and_up_is_up() {
     let behind = camera.eye() + (camera.eye() - camera.target);
     assert!(camera.project(&behind, 800.0, 600.0).is_none(), "a point behind the eye projects");
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn overlays_draw_the_gizmo_at_the_goal_the_ghost_and_one_marker_per_lock() {
+    use puma_lab::control::Pose;
+    use puma_lab::control::singularity::Locks;
+    use puma_lab::gizmo::Gizmo;
+    use puma_lab::scene::{GizmoView, HEAD_COLOR, Overlays, Scene, WRIST_COLOR};
+    let q = puma_lab::model::puma560::ready_pose();
+    let kin = Kinematics::new(&q);
+    let goal = Pose::of(&Kinematics::new(&puma_lab::Joints::new(0.3, -0.8, 0.9, 0.5, -0.7, 0.2)));
+    let gizmo = Gizmo::new(goal.position, puma_lab::Vec3::new(2.0, 1.0, 1.0));
+    let trail = [kin.p_wrist_in_base(), goal.position];
+    let mut scene = Scene::default();
+    scene.build_with(
+        &kin,
+        &Overlays {
+            gizmo: Some(GizmoView { goal, gizmo, hovered: None, reachable: true }),
+            ghost: Some(q),
+            locks: Locks { head: true, elbow: false, wrist: true },
+            trail: &trail,
+        },
+    );
+    assert_eq!(scene.ghost.len(), 8, "the ghost is a whole arm");
+    let centre =
+        scene.overlay.iter().filter(|c| ((c.start() + c.end()) * 0.5 - goal.position).norm() < 1e-9).count();
+    assert!(centre >= 1, "no gizmo centre at the goal");
+    assert!(scene.overlay.iter().any(|c| c.color == HEAD_COLOR), "no head-lock marker");
+    assert!(scene.overlay_lines.iter().any(|l| l.color == WRIST_COLOR), "no wrist-lock ring");
+    assert!(
+        !scene.overlay.iter().any(|c| c.color == puma_lab::scene::ELBOW_COLOR),
+        "an elbow marker without the lock"
+    );
+    assert!(scene.lines.iter().any(|l| l.from == trail[0] && l.to == trail[1]), "the trail is not drawn");
+    let before = (scene.solids.capacity(), scene.overlay.capacity(), scene.lines.capacity());
+    scene.build(&kin);
+    assert_eq!(scene.overlay.len(), 0, "overlays survived a rebuild without them");
+    assert_eq!(
+        before,
+        (scene.solids.capacity(), scene.overlay.capacity(), scene.lines.capacity()),
+        "rebuilding reallocated"
+    );
+}

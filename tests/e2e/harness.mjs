@@ -39,11 +39,12 @@ const FLAGS = ['--no-sandbox', '--no-first-run', '--disable-background-networkin
   '--disable-sync', '--disable-quic'];
 
 /** Launches Debian's Chromium (headless unless told otherwise). */
-export function launch({ headless = true, extraArgs = [] } = {}) {
+export function launch({ headless = true, extraArgs = [], env } = {}) {
   return chromium.launch({
     executablePath: process.env.PUMA_LAB_CHROMIUM || '/usr/bin/chromium',
     headless,
     args: [...FLAGS, ...extraArgs],
+    ...(env ? { env } : {}),
   });
 }
 

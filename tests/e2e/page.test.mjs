@@ -40,7 +40,8 @@ test('the page becomes ready on WebGL2 and draws the arm', async () => {
     }
     const share = lit / ((canvasBox.height / 2) * (png.width / 2));
     assert.ok(share > 0.01 && share < 0.5, `lit share of the canvas ${(share * 100).toFixed(1)} %`);
-    assert.ok(!isLit(pixel(png, canvasBox.x + 5, canvasBox.y + 5)), 'top-left corner is background');
+    const corner = pixel(png, canvasBox.x + 8, canvasBox.y + 8);
+    assert.ok(!isLit(corner) && Math.abs(corner[0] - 34) <= 8 && Math.abs(corner[2] - 45) <= 8, `top-left corner ${corner} is the background (34, 37, 45)`);
     assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
   });
 });

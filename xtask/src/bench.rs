@@ -73,6 +73,15 @@ pub fn command() -> Result<(), String> {
         "(target: goto at most 1000 ns in wasm; goto-singular is goto in all three locks, the singular law)"
     );
 
+    println!(
+        "\nxtask: frame budget in headless Chromium (tests/bench/frames.mjs; budget: median ≤ 2 ms, p95 ≤ 4 ms)"
+    );
+    setup::chromium()?;
+    run(Command::new("node")
+        .arg("tests/bench/frames.mjs")
+        .env("PUMA_LAB_XTASK", std::env::current_exe().map_err(|e| e.to_string())?)
+        .current_dir(&root))?;
+
     println!("\nxtask: integrator energy drift (crate/examples/energy.rs)");
     run(Command::new("cargo")
         .args(["run", "--quiet", "--release", "-p", "puma-lab", "--example", "energy"])

@@ -4,3 +4,4 @@ pub mod dynamics;
 pub mod kinematics;
 pub mod puma560;
 pub mod singularity;
+pub mod workspace;

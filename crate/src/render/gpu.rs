@@ -10,8 +10,10 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub config: wgpu::SurfaceConfiguration,
-    /// The format the scene renders in: the surface's format with the sRGB suffix.
+    /// The format the scene renders in: the surface's own.
     pub view_format: wgpu::TextureFormat,
+    /// Whether the shader must encode sRGB itself (the surface format is not an sRGB one).
+    pub encode_srgb: bool,
     /// MSAA sample count (4 where the format allows, else 1).
     pub sample_count: u32,
     /// "webgpu" or "webgl2".
@@ -54,17 +56,16 @@ impl Gpu {
         let mut config = surface
             .get_default_config(&adapter, width, height)
             .ok_or_else(|| JsValue::from_str("the canvas surface is not supported by the adapter"))?;
-        // Render in sRGB so that the linear colours of the scene are encoded for display on either backend
-        // (WebGPU's canvas prefers Rgba8Unorm/Bgra8Unorm, GL's Rgba8UnormSrgb).
-        let view_format = config.format.add_srgb_suffix();
-        if view_format != config.format {
-            config.view_formats.push(view_format);
-        }
+        // The scene's colours are linear. GL's canvas surface is Rgba8UnormSrgb, which encodes them; WebGPU's
+        // is Bgra8Unorm/Rgba8Unorm, and an sRGB view of it was seen not to encode in Chromium, so there the
+        // shader encodes (and so does the clear colour).
+        let view_format = config.format;
+        let encode_srgb = !view_format.is_srgb();
         config.alpha_mode = wgpu::CompositeAlphaMode::Auto;
         surface.configure(&device, &config);
         let flags = adapter.get_texture_format_features(view_format).flags;
         let sample_count = if flags.sample_count_supported(4) { 4 } else { 1 };
-        Ok(Self { surface, device, queue, config, view_format, sample_count, backend })
+        Ok(Self { surface, device, queue, config, view_format, encode_srgb, sample_count, backend })
     }
 
     /// Reconfigures the surface for a new drawing-buffer size in physical pixels (no-op if unchanged).

@@ -72,6 +72,14 @@ impl SolidInstance {
     }
 }
 
+impl SolidInstance {
+    /// The same instance with opacity `alpha`.
+    pub fn with_alpha(mut self, alpha: f32) -> Self {
+        self.color[3] = alpha;
+        self
+    }
+}
+
 /// One end of a line segment.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LineVertex {

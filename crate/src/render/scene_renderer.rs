@@ -16,8 +16,20 @@ const SOLID_STRIDE: u64 = 32 * 4;
 const LINE_STRIDE: u64 = 7 * 4;
 const GLOBALS_SIZE: u64 = 24 * 4;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+/// The ghost's opacity.
+const GHOST_ALPHA: f32 = 0.28;
 /// The background, linear RGB.
 const CLEAR: wgpu::Color = wgpu::Color { r: 0.018, g: 0.022, b: 0.03, a: 1.0 };
+
+/// The sRGB encoding of one linear channel.
+fn srgb(x: f64) -> f64 {
+    if x <= 0.003_130_8 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }
+}
+
+/// A linear colour encoded for a non-sRGB target.
+fn encode(c: wgpu::Color) -> wgpu::Color {
+    wgpu::Color { r: srgb(c.r), g: srgb(c.g), b: srgb(c.b), a: c.a }
+}
 
 /// The multisampled colour target and the depth buffer, sized to the surface.
 #[derive(Debug)]
@@ -31,15 +43,20 @@ struct Targets {
 #[derive(Debug)]
 pub struct SceneRenderer {
     solid_pipeline: wgpu::RenderPipeline,
+    ghost_pipeline: wgpu::RenderPipeline,
+    overlay_solid_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
+    overlay_line_pipeline: wgpu::RenderPipeline,
     globals: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     cylinder: wgpu::Buffer,
     cylinder_vertices: u32,
     instances: wgpu::Buffer,
     lines: wgpu::Buffer,
-    instance_count: u32,
-    line_vertex_count: u32,
+    /// Instance ranges of the opaque solids, the ghost and the overlay (in that order in the buffer).
+    solid_ranges: [core::ops::Range<u32>; 3],
+    /// Vertex ranges of the depth-tested and the overlay lines.
+    line_ranges: [core::ops::Range<u32>; 2],
     targets: Option<Targets>,
     scratch: Vec<f32>,
 }
@@ -107,7 +124,15 @@ impl SceneRenderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &line_attributes,
         })];
-        let pipeline = |label, vs, fs, buffers: &[Option<wgpu::VertexBufferLayout<'_>>], topology, cull| {
+        // `on_top`: drawn over everything (no depth test, no depth write); `depth_write` false for the ghost.
+        let pipeline = |label,
+                        vs,
+                        fs,
+                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+                        topology,
+                        cull,
+                        depth_write: bool,
+                        on_top: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&pipeline_layout),
@@ -125,8 +150,12 @@ impl SceneRenderer {
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    depth_write_enabled: Some(depth_write && !on_top),
+                    depth_compare: Some(if on_top {
+                        wgpu::CompareFunction::Always
+                    } else {
+                        wgpu::CompareFunction::Less
+                    }),
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
@@ -145,16 +174,18 @@ impl SceneRenderer {
                 cache: None,
             })
         };
-        let solid_pipeline = pipeline(
-            "solids",
-            "vs_solid",
-            "fs_solid",
-            &solid_buffers,
-            wgpu::PrimitiveTopology::TriangleList,
-            Some(wgpu::Face::Back),
-        );
-        let line_pipeline =
-            pipeline("lines", "vs_line", "fs_line", &line_buffers, wgpu::PrimitiveTopology::LineList, None);
+        let triangles = wgpu::PrimitiveTopology::TriangleList;
+        let back = Some(wgpu::Face::Back);
+        let solid_pipeline =
+            pipeline("solids", "vs_solid", "fs_solid", &solid_buffers, triangles, back, true, false);
+        let ghost_pipeline =
+            pipeline("ghost", "vs_solid", "fs_solid", &solid_buffers, triangles, back, false, false);
+        let overlay_solid_pipeline =
+            pipeline("overlay solids", "vs_solid", "fs_solid", &solid_buffers, triangles, back, false, true);
+        let list = wgpu::PrimitiveTopology::LineList;
+        let line_pipeline = pipeline("lines", "vs_line", "fs_line", &line_buffers, list, None, true, false);
+        let overlay_line_pipeline =
+            pipeline("overlay lines", "vs_line", "fs_line", &line_buffers, list, None, false, true);
 
         let mesh = unit_cylinder();
         let mut scratch = Vec::with_capacity(MAX_LINE_VERTICES * 7);
@@ -163,15 +194,18 @@ impl SceneRenderer {
         gpu.queue.write_buffer(&cylinder, 0, bytemuck::cast_slice(&scratch));
         Self {
             solid_pipeline,
+            ghost_pipeline,
+            overlay_solid_pipeline,
             line_pipeline,
+            overlay_line_pipeline,
             globals,
             bind_group,
             cylinder,
             cylinder_vertices: mesh.len() as u32,
             instances: buffer(gpu, "solids", MAX_SOLIDS as u64 * SOLID_STRIDE, wgpu::BufferUsages::VERTEX),
             lines: buffer(gpu, "lines", MAX_LINE_VERTICES as u64 * LINE_STRIDE, wgpu::BufferUsages::VERTEX),
-            instance_count: 0,
-            line_vertex_count: 0,
+            solid_ranges: [0..0, 0..0, 0..0],
+            line_ranges: [0..0, 0..0],
             targets: None,
             scratch,
         }
@@ -186,22 +220,43 @@ impl SceneRenderer {
         let light = light.normalize();
         self.scratch.clear();
         self.scratch.extend(view_proj.iter().map(|&x| x as f32));
-        self.scratch.extend([eye.x as f32, eye.y as f32, eye.z as f32, 1.0]);
+        // eye.w tells the shader to encode sRGB itself (see Gpu::encode_srgb).
+        self.scratch.extend([
+            eye.x as f32,
+            eye.y as f32,
+            eye.z as f32,
+            if gpu.encode_srgb { 1.0 } else { 0.0 },
+        ]);
         self.scratch.extend([light.x as f32, light.y as f32, light.z as f32, 0.0]);
         gpu.queue.write_buffer(&self.globals, 0, bytemuck::cast_slice(&self.scratch));
 
+        // Solids: opaque, ghost (translucent), overlay, one after the other in the instance buffer.
         self.scratch.clear();
-        let solids = &scene.solids[..scene.solids.len().min(MAX_SOLIDS)];
-        solids.iter().for_each(|c| SolidInstance::from_cylinder(c).push_floats(&mut self.scratch));
-        self.instance_count = solids.len() as u32;
+        let mut count = 0u32;
+        for (k, (list, alpha)) in
+            [(&scene.solids, 1.0), (&scene.ghost, GHOST_ALPHA), (&scene.overlay, 1.0)].into_iter().enumerate()
+        {
+            let start = count;
+            for cylinder in list.iter().take(MAX_SOLIDS - count as usize) {
+                SolidInstance::from_cylinder(cylinder).with_alpha(alpha).push_floats(&mut self.scratch);
+                count += 1;
+            }
+            self.solid_ranges[k] = start..count;
+        }
         if !self.scratch.is_empty() {
             gpu.queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&self.scratch));
         }
 
         self.scratch.clear();
-        let lines = &scene.lines[..scene.lines.len().min(MAX_LINE_VERTICES / 2)];
-        lines.iter().flat_map(LineVertex::pair).for_each(|v| v.push_floats(&mut self.scratch));
-        self.line_vertex_count = (lines.len() * 2) as u32;
+        let mut vertices = 0u32;
+        for (k, list) in [&scene.lines, &scene.overlay_lines].into_iter().enumerate() {
+            let start = vertices;
+            for line in list.iter().take((MAX_LINE_VERTICES - vertices as usize) / 2) {
+                LineVertex::pair(line).iter().for_each(|v| v.push_floats(&mut self.scratch));
+                vertices += 2;
+            }
+            self.line_ranges[k] = start..vertices;
+        }
         if !self.scratch.is_empty() {
             gpu.queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(&self.scratch));
         }
@@ -265,7 +320,7 @@ impl SceneRenderer {
                     depth_slice: None,
                     resolve_target: resolve,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(CLEAR),
+                        load: wgpu::LoadOp::Clear(if gpu.encode_srgb { encode(CLEAR) } else { CLEAR }),
                         store: if resolve.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
                     },
                 })],
@@ -282,16 +337,31 @@ impl SceneRenderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.bind_group, &[]);
-            if self.line_vertex_count > 0 {
+            pass.set_vertex_buffer(1, self.instances.slice(..));
+            let [opaque, ghost, overlay] = self.solid_ranges.clone();
+            let [lines, overlay_lines] = self.line_ranges.clone();
+            // Depth-tested lines and solids, then the translucent ghost, then everything drawn on top.
+            if !lines.is_empty() {
                 pass.set_pipeline(&self.line_pipeline);
                 pass.set_vertex_buffer(0, self.lines.slice(..));
-                pass.draw(0..self.line_vertex_count, 0..1);
+                pass.draw(lines, 0..1);
             }
-            if self.instance_count > 0 {
-                pass.set_pipeline(&self.solid_pipeline);
+            for (pipeline, range) in [(&self.solid_pipeline, opaque), (&self.ghost_pipeline, ghost)] {
+                if !range.is_empty() {
+                    pass.set_pipeline(pipeline);
+                    pass.set_vertex_buffer(0, self.cylinder.slice(..));
+                    pass.draw(0..self.cylinder_vertices, range);
+                }
+            }
+            if !overlay_lines.is_empty() {
+                pass.set_pipeline(&self.overlay_line_pipeline);
+                pass.set_vertex_buffer(0, self.lines.slice(..));
+                pass.draw(overlay_lines, 0..1);
+            }
+            if !overlay.is_empty() {
+                pass.set_pipeline(&self.overlay_solid_pipeline);
                 pass.set_vertex_buffer(0, self.cylinder.slice(..));
-                pass.set_vertex_buffer(1, self.instances.slice(..));
-                pass.draw(0..self.cylinder_vertices, 0..self.instance_count);
+                pass.draw(0..self.cylinder_vertices, overlay);
             }
         }
         gpu.queue.submit([encoder.finish()]);

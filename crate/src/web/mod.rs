@@ -1,14 +1,21 @@
-//! The page edge: boots the renderer on a canvas and draws frames. The page's JS calls `start`; nothing
-//! here runs on module load, so the same module also loads in Node (no `window` there).
+//! The page edge: boots the renderer on a canvas and runs the one-way frame loop. Pointer events arrive as
+//! commands and are applied at the next frame, which then steps the lab, builds the scene and renders.
+//! Nothing here runs on module load, so the same module also loads in Node (no `window` there).
 
 use crate::api::lab::JsLab;
-use crate::camera::OrbitCamera;
-use crate::math::Joints;
+use crate::camera::{OrbitCamera, Ray};
+use crate::control::Pose;
+use crate::control::modes::Mode;
+use crate::gizmo::{Drag, Gizmo, Handle};
+use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
+use crate::model::workspace::reachable;
 use crate::render::gpu::Gpu;
 use crate::render::scene_renderer::SceneRenderer;
-use crate::scene::{ArmSolids, Scene};
+use crate::scene::{ArmSolids, GizmoView, Overlays, Scene};
+use js_sys::Object;
+use std::collections::VecDeque;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -20,7 +27,43 @@ fn install_panic_hook() {
     });
 }
 
-/// The 3D view on one canvas: GPU context, renderer, camera and the scene it draws.
+/// The most real time one frame may simulate [s], so that a tab hidden for minutes does not run
+/// thousands of ticks when it returns.
+pub const MAX_FRAME_TIME: f64 = 0.1;
+/// Wrist-centre positions kept for the trail.
+const TRAIL_LENGTH: usize = 600;
+/// The trail records a point when the wrist has moved this far [m].
+const TRAIL_STEP: f64 = 0.002;
+
+/// One pointer event, in canvas CSS pixels.
+#[derive(Clone, Copy, Debug)]
+enum Input {
+    Down { id: i32, x: f64, y: f64, button: i16, shift: bool },
+    Move { id: i32, x: f64, y: f64 },
+    Up { id: i32 },
+    Wheel { delta: f64 },
+    ResetView,
+}
+
+/// What the pointers are doing.
+#[derive(Clone, Copy, Debug)]
+enum Gesture {
+    Idle,
+    Orbit,
+    Pan,
+    Drag(Drag),
+    Pinch { start_gap: f64, start_distance: f64 },
+}
+
+/// A pointer that is down.
+#[derive(Clone, Copy, Debug)]
+struct Pointer {
+    id: i32,
+    x: f64,
+    y: f64,
+}
+
+/// The 3D view on one canvas: GPU context, renderer, camera, input state and the scene it draws.
 #[wasm_bindgen]
 #[derive(Debug)]
 pub struct View {
@@ -32,11 +75,17 @@ pub struct View {
     q: Joints,
     /// Simulated time owed to the lab from elapsed real time, below one tick [s].
     owed: f64,
+    inputs: Vec<Input>,
+    pointers: Vec<Pointer>,
+    gesture: Gesture,
+    hovered: Option<Handle>,
+    /// The goal and whether the gizmo is shown, as of the last frame.
+    goal: Pose,
+    gizmo_shown: bool,
+    trail: VecDeque<Vec3>,
+    trail_buffer: Vec<Vec3>,
+    last_time: f64,
 }
-
-/// The most real time one frame may simulate [s], so that a tab hidden for minutes does not run
-/// thousands of ticks when it returns.
-pub const MAX_FRAME_TIME: f64 = 0.1;
 
 /// Starts the 3D view on `canvas` (WebGPU when available, WebGL2 otherwise).
 #[wasm_bindgen]
@@ -45,14 +94,24 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
     fit_to_css_size(&canvas);
     let gpu = Gpu::new(canvas.clone()).await?;
     let renderer = SceneRenderer::new(&gpu);
+    let q = ready_pose();
     Ok(View {
         canvas,
         gpu,
         renderer,
         camera: OrbitCamera::default(),
         scene: Scene::default(),
-        q: ready_pose(),
+        q,
         owed: 0.0,
+        inputs: Vec::with_capacity(64),
+        pointers: Vec::with_capacity(4),
+        gesture: Gesture::Idle,
+        hovered: None,
+        goal: Pose::of(&Kinematics::new(&q)),
+        gizmo_shown: false,
+        trail: VecDeque::with_capacity(TRAIL_LENGTH + 1),
+        trail_buffer: Vec::with_capacity(TRAIL_LENGTH + 1),
+        last_time: 0.0,
     })
 }
 
@@ -68,6 +127,119 @@ fn fit_to_css_size(canvas: &HtmlCanvasElement) -> (u32, u32) {
     (width, height)
 }
 
+/// The joint-space modes, which show a ghost of the joint goal instead of the gizmo.
+fn is_joint_mode(mode: Mode) -> bool {
+    matches!(mode, Mode::NjHold | Mode::JHold | Mode::NjGoto | Mode::JGoto)
+}
+
+fn point(object: &Object, key: &str, xy: Option<[f64; 2]>) {
+    let [x, y] = xy.unwrap_or([f64::NAN, f64::NAN]);
+    crate::api::convert::set(object, key, &crate::api::convert::numbers([x, y].iter()));
+}
+
+impl View {
+    fn css_size(&self) -> (f64, f64) {
+        (f64::from(self.canvas.client_width()).max(1.0), f64::from(self.canvas.client_height()).max(1.0))
+    }
+
+    fn ray(&self, x: f64, y: f64) -> Ray {
+        let (w, h) = self.css_size();
+        self.camera.ray(x, y, w, h)
+    }
+
+    fn gizmo(&self) -> Gizmo {
+        Gizmo::new(self.goal.position, self.camera.eye())
+    }
+
+    fn apply_inputs(&mut self, lab: &mut crate::lab::Lab) {
+        let inputs = std::mem::take(&mut self.inputs);
+        for input in &inputs {
+            self.apply(*input, lab);
+        }
+        self.inputs = inputs;
+        self.inputs.clear();
+    }
+
+    fn apply(&mut self, input: Input, lab: &mut crate::lab::Lab) {
+        match input {
+            Input::Down { id, x, y, button, shift } => {
+                self.pointers.retain(|p| p.id != id);
+                self.pointers.push(Pointer { id, x, y });
+                if self.pointers.len() == 2 {
+                    let gap = self.pointer_gap();
+                    self.gesture =
+                        Gesture::Pinch { start_gap: gap.max(1.0), start_distance: self.camera.distance };
+                    return;
+                }
+                let handle = if self.gizmo_shown && button == 0 && !shift {
+                    self.gizmo().pick(&self.ray(x, y))
+                } else {
+                    None
+                };
+                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &self.ray(x, y))) {
+                    Some(drag) => Gesture::Drag(drag),
+                    None if button == 2 || shift => Gesture::Pan,
+                    None => Gesture::Orbit,
+                };
+            }
+            Input::Move { id, x, y } => {
+                let Some(index) = self.pointers.iter().position(|p| p.id == id) else {
+                    // A hover: highlight the handle under the pointer.
+                    self.hovered = if self.gizmo_shown { self.gizmo().pick(&self.ray(x, y)) } else { None };
+                    return;
+                };
+                let (dx, dy) = (x - self.pointers[index].x, y - self.pointers[index].y);
+                self.pointers[index] = Pointer { id, x, y };
+                match self.gesture {
+                    Gesture::Orbit => self.camera.orbit(dx, dy),
+                    Gesture::Pan => self.camera.pan(dx, dy, self.css_size().1),
+                    Gesture::Drag(drag) => {
+                        if let Some(goal) = drag.update(&self.ray(x, y)) {
+                            let q = goal.orientation.quaternion();
+                            // A goal outside the accepted box is refused; the goal stays where it was.
+                            if lab.set_goal(goal.position, Some([q.w, q.i, q.j, q.k])).is_ok() {
+                                self.goal = *lab.goal();
+                            }
+                        }
+                        self.hovered = Some(drag.handle);
+                    }
+                    Gesture::Pinch { start_gap, start_distance } => {
+                        self.camera.distance = start_distance;
+                        self.camera.zoom(start_gap / self.pointer_gap().max(1.0));
+                    }
+                    Gesture::Idle => {}
+                }
+            }
+            Input::Up { id } => {
+                self.pointers.retain(|p| p.id != id);
+                self.gesture = Gesture::Idle;
+            }
+            Input::Wheel { delta } => self.camera.zoom((delta * 0.001).exp()),
+            Input::ResetView => self.camera = OrbitCamera::default(),
+        }
+    }
+
+    fn pointer_gap(&self) -> f64 {
+        match self.pointers.as_slice() {
+            [a, b, ..] => (a.x - b.x).hypot(a.y - b.y),
+            _ => 0.0,
+        }
+    }
+
+    fn update_trail(&mut self, time: f64, wrist: Vec3) {
+        if time < self.last_time {
+            self.trail.clear(); // the lab was reset
+        }
+        self.last_time = time;
+        if self.trail.back().is_none_or(|last| (last - wrist).norm() > TRAIL_STEP) {
+            if self.trail.len() == TRAIL_LENGTH {
+                self.trail.pop_front();
+            }
+            self.trail.push_back(wrist);
+        }
+    }
+}
+
 #[wasm_bindgen]
 impl View {
     /// The backend in use: "webgpu" or "webgl2".
@@ -76,20 +248,61 @@ impl View {
         self.gpu.backend.into()
     }
 
-    /// Sets the joint angles to draw [rad] (6 finite numbers; anything else is refused).
-    #[wasm_bindgen(js_name = setJoints)]
-    pub fn set_joints(&mut self, q: JsValue) -> Result<(), JsError> {
-        let q = crate::api::convert::read_array::<6>("q", &q)
-            .map_err(|e| crate::api::convert::js_error("View.setJoints", &e))?;
-        self.q = Joints::from(q);
-        Ok(())
+    /// A pointer went down at canvas CSS pixel (x, y) with `button` (0 left, 2 right), shift held or not.
+    #[wasm_bindgen(js_name = pointerDown)]
+    pub fn pointer_down(&mut self, id: i32, x: f64, y: f64, button: i16, shift: bool) {
+        self.inputs.push(Input::Down { id, x, y, button, shift });
     }
 
-    /// The arm's solids' midpoints as client pixels `[x, y]` relative to the canvas, for the current camera
-    /// (pedestal, waist, shoulder, upper arm, elbow, forearm, wrist, flange); for tests and tools.
+    /// A pointer moved to canvas CSS pixel (x, y).
+    #[wasm_bindgen(js_name = pointerMove)]
+    pub fn pointer_move(&mut self, id: i32, x: f64, y: f64) {
+        self.inputs.push(Input::Move { id, x, y });
+    }
+
+    /// A pointer went up (or was cancelled).
+    #[wasm_bindgen(js_name = pointerUp)]
+    pub fn pointer_up(&mut self, id: i32) {
+        self.inputs.push(Input::Up { id });
+    }
+
+    /// The wheel turned by `delta` (pixels; positive zooms out).
+    pub fn wheel(&mut self, delta: f64) {
+        if delta.is_finite() {
+            self.inputs.push(Input::Wheel { delta });
+        }
+    }
+
+    /// Puts the camera back where it started.
+    #[wasm_bindgen(js_name = resetView)]
+    pub fn reset_view(&mut self) {
+        self.inputs.push(Input::ResetView);
+    }
+
+    /// The gizmo's grab points as canvas CSS pixels `{ center, x, y, z, rx, ry, rz }`, for the current
+    /// camera (NaN when it is hidden).
+    #[wasm_bindgen(js_name = gizmoHandles)]
+    pub fn gizmo_handles(&self) -> Object {
+        let (w, h) = self.css_size();
+        let gizmo = self.gizmo();
+        let shown = self.gizmo_shown;
+        let at = |p: Vec3| if shown { self.camera.project(&p, w, h) } else { None };
+        let out = Object::new();
+        point(&out, "center", at(gizmo.center));
+        for (i, name) in ["x", "y", "z"].into_iter().enumerate() {
+            point(&out, name, at(gizmo.grab_point(Handle::Axis(i))));
+        }
+        for (i, name) in ["rx", "ry", "rz"].into_iter().enumerate() {
+            point(&out, name, at(gizmo.grab_point(Handle::Ring(i))));
+        }
+        out
+    }
+
+    /// The arm's solids' midpoints as canvas CSS pixels `[x, y]`, for the current camera (pedestal, waist,
+    /// shoulder, upper arm, elbow, forearm, wrist, flange); for tests and tools.
     #[wasm_bindgen(js_name = linkPoints)]
     pub fn link_points(&self) -> js_sys::Array {
-        let (width, height) = (f64::from(self.canvas.client_width()), f64::from(self.canvas.client_height()));
+        let (width, height) = self.css_size();
         let arm = ArmSolids::new(&Kinematics::new(&self.q));
         arm.all()
             .iter()
@@ -101,25 +314,52 @@ impl View {
             .collect()
     }
 
-    /// One animation frame: steps `lab` by `elapsed` real seconds at its servo rate (at most
-    /// `MAX_FRAME_TIME`), then draws its arm. Returns whether a frame was drawn.
+    /// Where a base-frame point lands on the canvas, in CSS pixels `[x, y]` (for tests and tools).
+    pub fn project(&self, p: JsValue) -> Result<js_sys::Array, JsError> {
+        let p = crate::api::convert::read_array::<3>("p", &p)
+            .map_err(|e| crate::api::convert::js_error("View.project", &e))?;
+        let (w, h) = self.css_size();
+        let [x, y] = self.camera.project(&Vec3::from(p), w, h).unwrap_or([f64::NAN, f64::NAN]);
+        Ok(crate::api::convert::numbers([x, y].iter()))
+    }
+
+    /// One animation frame: applies the queued input, steps `lab` by `elapsed` real seconds at its servo
+    /// rate (at most `MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let lab = lab.core_mut();
+        self.gizmo_shown = !is_joint_mode(lab.mode());
+        self.goal = *lab.goal();
+        self.apply_inputs(lab);
         let rate = lab.settings().servo_rate;
         self.owed += if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
         let ticks = (self.owed * rate).floor();
         self.owed -= ticks / rate;
         // `ticks` ≤ MAX_FRAME_TIME · 10 kHz, far below the step limit.
         let _ = lab.step(ticks as u32);
-        self.q = lab.sim_state().q;
+        let state = lab.sim_state();
+        self.q = state.q;
+        let kin = Kinematics::new(&self.q);
+        self.update_trail(state.time, kin.p_wrist_in_base());
+        self.goal = *lab.goal();
+        self.gizmo_shown = !is_joint_mode(lab.mode());
+        self.trail_buffer.clear();
+        self.trail_buffer.extend(self.trail.iter().copied());
+        let gizmo = self.gizmo_shown.then(|| GizmoView {
+            goal: self.goal,
+            gizmo: self.gizmo(),
+            hovered: self.hovered,
+            reachable: reachable(&self.goal.position),
+        });
+        let ghost = matches!(lab.mode(), Mode::NjGoto | Mode::JGoto).then(|| *lab.joint_goal());
+        let overlays = Overlays { gizmo, ghost, locks: lab.locks(), trail: &self.trail_buffer };
+        self.scene.build_with(&kin, &overlays);
         self.draw()
     }
 
-    /// Draws the current joints without stepping anything. Returns whether a frame was drawn.
+    /// Draws the current scene again without stepping anything. Returns whether a frame was drawn.
     pub fn draw(&mut self) -> bool {
         let (width, height) = fit_to_css_size(&self.canvas);
         self.gpu.resize(width, height);
-        self.scene.build(&Kinematics::new(&self.q));
         self.renderer.prepare(&self.gpu, &self.scene, &self.camera);
         self.renderer.render(&self.gpu)
     }

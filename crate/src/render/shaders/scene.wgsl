@@ -1,9 +1,10 @@
 // PUMA Lab's scene shader: lit instanced solids and coloured lines, sharing one uniform block.
-// Colours arrive linear; the render target is an sRGB view, so the hardware encodes them.
+// Colours arrive linear. On an sRGB target (WebGL2) the hardware encodes them; otherwise (WebGPU's canvas)
+// `output` does, when globals.eye.w is 1.
 
 struct Globals {
     view_proj: mat4x4<f32>,
-    eye: vec4<f32>,        // camera position in the base frame [m]
+    eye: vec4<f32>,        // camera position in the base frame [m]; w = 1: encode sRGB here
     light: vec4<f32>,      // direction towards the key light (unit)
 };
 
@@ -31,6 +32,20 @@ struct SolidOut {
     @location(2) color: vec4<f32>,
 };
 
+fn srgb(c: vec3<f32>) -> vec3<f32> {
+    let low = c * 12.92;
+    let high = 1.055 * pow(c, vec3<f32>(1.0 / 2.4)) - vec3<f32>(0.055);
+    return select(high, low, c <= vec3<f32>(0.0031308));
+}
+
+fn output(rgb: vec3<f32>, a: f32) -> vec4<f32> {
+    let c = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
+    if globals.eye.w > 0.5 {
+        return vec4<f32>(srgb(c), a);
+    }
+    return vec4<f32>(c, a);
+}
+
 @vertex
 fn vs_solid(in: SolidIn) -> SolidOut {
     let base_from_solid = mat4x4<f32>(in.m0, in.m1, in.m2, in.m3);
@@ -56,7 +71,7 @@ fn fs_solid(in: SolidOut) -> @location(0) vec4<f32> {
     let ambient = mix(0.18, 0.32, 0.5 + 0.5 * n.z);
     let specular = 0.28 * pow(max(dot(n, h), 0.0), 48.0);
     let rgb = in.color.rgb * (ambient + 0.75 * key + fill) + vec3<f32>(specular);
-    return vec4<f32>(rgb, in.color.a);
+    return output(rgb, in.color.a);
 }
 
 struct LineIn {
@@ -79,5 +94,5 @@ fn vs_line(in: LineIn) -> LineOut {
 
 @fragment
 fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
-    return in.color;
+    return output(in.color.rgb, in.color.a);
 }

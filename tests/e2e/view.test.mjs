@@ -1,0 +1,135 @@
+// The 3D view in headless Chromium (WebGL2), driven with the mouse as a person would: dragging the goal
+// gizmo's x arrow moves the goal along x and the arm follows; dragging a rotate ring turns the goal
+// without moving it; dragging empty space orbits the camera and leaves the goal alone; the wrist-lock
+// overlay is drawn at the ready pose.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launch, withLab, screenshot, pixel } from './harness.mjs';
+
+let server;
+let browser;
+
+before(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+after(async () => {
+  await browser?.close();
+  server?.stop();
+});
+
+/** Waits for two animation frames, so that queued input and state changes are drawn. */
+const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+/** Presses at `from`, moves to `to` in steps (as a hand does), releases. */
+async function drag(page, from, to, steps = 12) {
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= steps; k++) {
+    await page.mouse.move(from[0] + ((to[0] - from[0]) * k) / steps, from[1] + ((to[1] - from[1]) * k) / steps);
+    await frames(page);
+  }
+  await page.mouse.up();
+  await frames(page);
+}
+
+/** Puts the lab far from singularities in goto mode (the gizmo shows) and waits for it to be drawn. */
+async function gotoPose(page) {
+  await page.evaluate(() => {
+    window.lab.reset([0.3, -0.8, 0.9, 0.5, -0.7, 0.2]);
+    window.lab.setMode('goto');
+  });
+  await frames(page);
+}
+
+test('dragging the x arrow moves the goal along x only, and the arm follows', async () => {
+  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+    await gotoPose(page);
+    const before = await page.evaluate(() => window.lab.state());
+    const h = await page.evaluate(() => window.labView.gizmoHandles());
+    // Drag 25 px along the arrow’s direction on screen (60 px would take the goal beyond reach).
+    const [ux, uy] = [h.x[0] - h.center[0], h.x[1] - h.center[1]];
+    const n = Math.hypot(ux, uy);
+    assert.ok(n > 10, `the x arrow is ${n.toFixed(1)} px long on screen`);
+    await drag(page, h.x, [h.x[0] + (25 * ux) / n, h.x[1] + (25 * uy) / n]);
+    const after = await page.evaluate(() => window.lab.state());
+    const d = after.goal.position.map((x, i) => x - before.goal.position[i]);
+    assert.ok(d[0] > 0.02, `the goal moved ${d[0].toFixed(4)} m along x`);
+    assert.ok(Math.abs(d[1]) < 1e-12 && Math.abs(d[2]) < 1e-12, `the goal also moved along y/z: ${d}`);
+    const turned = Math.max(...after.goal.orientation.map((x, i) => Math.abs(x - before.goal.orientation[i])));
+    assert.ok(turned < 1e-12, `a translate drag turned the goal (quaternion changed by ${turned})`);
+    // In goto mode the arm follows: step the page's lab and look.
+    const s = await page.evaluate(() => { window.lab.step(4000); return window.lab.state(); });
+    await frames(page);
+    await screenshot(page, 'view-after-x-drag');
+    const err = Math.hypot(...s.position.map((x, i) => x - after.goal.position[i]));
+    assert.ok(err < 0.005, `the wrist is ${(err * 1000).toFixed(1)} mm from the goal dragged by ${d[0].toFixed(3)} m after 4 s (${JSON.stringify(s.goal.position)} vs ${JSON.stringify(s.position)}, mode ${s.mode}, locks ${JSON.stringify(s.singularities)})`);
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('dragging a rotate ring turns the goal without moving it', async () => {
+  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+    await gotoPose(page);
+    const before = await page.evaluate(() => window.lab.state().goal);
+    const h = await page.evaluate(() => window.labView.gizmoHandles());
+    // Move along the ring's tangent on screen: perpendicular to the line from the centre.
+    const [rx, ry] = [h.rz[0] - h.center[0], h.rz[1] - h.center[1]];
+    const n = Math.hypot(rx, ry);
+    await drag(page, h.rz, [h.rz[0] - (40 * ry) / n, h.rz[1] + (40 * rx) / n]);
+    const after = await page.evaluate(() => window.lab.state().goal);
+    assert.deepEqual(after.position, before.position, 'a ring drag moved the goal');
+    const dot = Math.abs(after.orientation.reduce((s, x, i) => s + x * before.orientation[i], 0));
+    const angle = 2 * Math.acos(Math.min(1, dot));
+    assert.ok(angle > 0.1, `the goal turned ${angle.toFixed(3)} rad`);
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('dragging empty space orbits the camera and leaves the goal alone', async () => {
+  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+    await gotoPose(page);
+    const goal = await page.evaluate(() => window.lab.state().goal);
+    const before = await page.evaluate(() => window.labView.view.linkPoints());
+    await drag(page, [150, 650], [330, 600]);
+    const after = await page.evaluate(() => window.labView.view.linkPoints());
+    const moved = Math.hypot(after[5][0] - before[5][0], after[5][1] - before[5][1]);
+    assert.ok(moved > 20, `the forearm moved ${moved.toFixed(0)} px on screen after an orbit`);
+    assert.deepEqual(await page.evaluate(() => window.lab.state().goal), goal, 'orbiting changed the goal');
+    await screenshot(page, 'view-orbited');
+    // Reset view brings the camera back.
+    await page.click('#reset-view');
+    await frames(page);
+    const reset = await page.evaluate(() => window.labView.view.linkPoints());
+    assert.ok(Math.hypot(reset[5][0] - before[5][0], reset[5][1] - before[5][1]) < 1, 'reset view restores the camera');
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('the wrist-lock overlay is drawn at the ready pose and gone after a goto away', async () => {
+  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+    const cyanNearWrist = async (name) => {
+      const png = await screenshot(page, name);
+      const box = await page.locator('#view').boundingBox();
+      const [x, y] = await page.evaluate(() => window.labView.view.project(window.lab.state().position));
+      let cyan = 0;
+      for (let dy = -45; dy <= 45; dy++) {
+        for (let dx = -45; dx <= 45; dx++) {
+          const [r, g, b] = pixel(png, x + box.x + dx, y + box.y + dy);
+          if (r < 120 && g > 150 && b > 190) cyan++;
+        }
+      }
+      return cyan;
+    };
+    const atReady = await cyanNearWrist('view-ready-overlays');
+    assert.ok(atReady > 40, `${atReady} wrist-lock (cyan) pixels near the wrist at the ready pose`);
+    await page.evaluate(() => {
+      window.lab.reset([0.3, -0.8, 0.9, 0.5, -0.7, 0.2]);
+    });
+    await frames(page);
+    const away = await cyanNearWrist('view-no-overlays');
+    assert.ok(away < 5, `${away} cyan pixels near the wrist far from every singularity`);
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
