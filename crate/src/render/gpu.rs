@@ -18,6 +18,8 @@ pub struct Gpu {
     pub sample_count: u32,
     /// "webgpu" or "webgl2".
     pub backend: &'static str,
+    /// The adapter's name and device type, for diagnostics.
+    pub adapter: String,
 }
 
 impl Gpu {
@@ -64,8 +66,28 @@ impl Gpu {
         config.alpha_mode = wgpu::CompositeAlphaMode::Auto;
         surface.configure(&device, &config);
         let flags = adapter.get_texture_format_features(view_format).flags;
-        let sample_count = if flags.sample_count_supported(4) { 4 } else { 1 };
-        Ok(Self { surface, device, queue, config, view_format, encode_srgb, sample_count, backend })
+        let info = adapter.get_info();
+        // A software rasteriser (SwiftShader, llvmpipe) pays for every sample on the CPU the page runs on.
+        let software = info.device_type == wgpu::DeviceType::Cpu
+            || ["swiftshader", "llvmpipe", "software"].iter().any(|n| info.name.to_lowercase().contains(n));
+        let sample_count = if flags.sample_count_supported(4) && !software { 4 } else { 1 };
+        let adapter_name = format!(
+            "{} ({:?}{})",
+            info.name,
+            info.device_type,
+            if software { ", software: no MSAA" } else { "" }
+        );
+        Ok(Self {
+            surface,
+            device,
+            queue,
+            config,
+            view_format,
+            encode_srgb,
+            sample_count,
+            backend,
+            adapter: adapter_name,
+        })
     }
 
     /// Reconfigures the surface for a new drawing-buffer size in physical pixels (no-op if unchanged).

@@ -248,6 +248,18 @@ impl View {
         self.gpu.backend.into()
     }
 
+    /// The adapter's name and type (and whether MSAA was left off for a software rasteriser).
+    #[wasm_bindgen(getter)]
+    pub fn adapter(&self) -> String {
+        self.gpu.adapter.clone()
+    }
+
+    /// The MSAA sample count in use (4, or 1 where the format or a software rasteriser rules it out).
+    #[wasm_bindgen(getter, js_name = sampleCount)]
+    pub fn sample_count(&self) -> u32 {
+        self.gpu.sample_count
+    }
+
     /// A pointer went down at canvas CSS pixel (x, y) with `button` (0 left, 2 right), shift held or not.
     #[wasm_bindgen(js_name = pointerDown)]
     pub fn pointer_down(&mut self, id: i32, x: f64, y: f64, button: i16, shift: bool) {
