@@ -5,7 +5,8 @@ use crate::control::Pose;
 use crate::control::singularity::SingularDirections;
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
-use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle, ready_pose};
+use crate::model::puma560::{elbow_straight_angle, ready_pose};
+pub use crate::model::singularity::head_lock_q2;
 use nalgebra::UnitQuaternion;
 
 /// One scenario: reset to `q0`, `goto` mode, goal `goal`.
@@ -15,16 +16,6 @@ pub struct Preset {
     pub description: &'static str,
     pub q0: Joints,
     pub goal: Pose,
-}
-
-/// q2 that puts the wrist centre over the base axis (head lock) for a given q3, within the limits.
-pub fn head_lock_q2(q3: f64) -> f64 {
-    let (s3, c3) = q3.sin_cos();
-    let q2 = (-(A2 + A3 * c3 + D4 * s3)).atan2(D4 * c3 - A3 * s3);
-    [q2, q2 - core::f64::consts::PI, q2 + core::f64::consts::PI]
-        .into_iter()
-        .find(|q| (Q_MIN[1]..=Q_MAX[1]).contains(q))
-        .expect("a head-lock q2 within the limits")
 }
 
 /// A goal moved from the start pose: `along` [m] along the start's singular directions (head, elbow) plus

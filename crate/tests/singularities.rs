@@ -5,8 +5,8 @@ mod common;
 
 use common::Rng;
 use nalgebra::{SVD, Vector6};
-use puma_lab::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle, ready_pose};
-use puma_lab::model::singularity::{elbow_direction, head_direction, wrist_direction};
+use puma_lab::model::puma560::{elbow_straight_angle, ready_pose};
+use puma_lab::model::singularity::{elbow_direction, head_direction, head_lock_q2, wrist_direction};
 use puma_lab::{Joints, Kinematics, SingularityFunctions};
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -20,16 +20,6 @@ fn determinant_equals_factorised_formula() {
         let err = (det - formula).abs();
         assert!(err < 1e-14 + 1e-10 * det.abs(), "det J {det:e} vs formula {formula:e} at {q:?}");
     }
-}
-
-/// q2 that puts the wrist centre over the base axis (head lock) for the given q3, within the limits.
-fn head_lock_q2(q3: f64) -> f64 {
-    let (s3, c3) = q3.sin_cos();
-    let q2 = (-(A2 + A3 * c3 + D4 * s3)).atan2(D4 * c3 - A3 * s3);
-    [q2, q2 - core::f64::consts::PI, q2 + core::f64::consts::PI]
-        .into_iter()
-        .find(|q| (Q_MIN[1]..=Q_MAX[1]).contains(q))
-        .expect("a head-lock q2 within the limits")
 }
 
 /// |uᵀ J| / |u| for a candidate left null vector u.

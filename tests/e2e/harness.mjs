@@ -4,6 +4,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { before, after } from 'node:test';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
@@ -100,4 +101,21 @@ export function litFraction(png, x, y, half = 3) {
     }
   }
   return all ? lit / all : 0;
+}
+
+/** Registers before/after hooks that start the lab's server and a Chromium (launch `options`) for the
+ *  test file, and stop both at its end; returns an object whose `server` and `browser` are set by then. */
+export function labSuite(options = {}, setup = async () => ({})) {
+  const suite = {};
+  before(async () => {
+    suite.server = await startServer();
+    Object.assign(suite, await setup());
+    suite.browser = await launch(typeof options === 'function' ? options(suite) : options);
+  });
+  after(async () => {
+    await suite.browser?.close();
+    await suite.teardown?.();
+    suite.server?.stop();
+  });
+  return suite;
 }

@@ -1,24 +1,13 @@
 // The first page in headless Chromium (WebGL2 through SwiftShader): it becomes ready, reports its
 // backend, and the screenshot shows the arm where the camera projects its links.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, withLab, screenshot, litFraction, isLit, pixel } from './harness.mjs';
+import { labSuite, withLab, screenshot, litFraction, isLit, pixel } from './harness.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  server?.stop();
-});
+const suite = labSuite();
 
 test('the page becomes ready on WebGL2 and draws the arm', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     const backend = await page.evaluate(() => window.labView.backend);
     assert.equal(backend, 'webgl2', `headless Chromium should fall back to WebGL2, got ${backend}`);
     // Let a few frames through, then look at what a person sees.
@@ -47,7 +36,7 @@ test('the page becomes ready on WebGL2 and draws the arm', async () => {
 });
 
 test('the drawing buffer follows the canvas size and devicePixelRatio 2', async () => {
-  await withLab(browser, server.url, { width: 900, height: 700, scale: 2 }, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, { width: 900, height: 700, scale: 2 }, async ({ page, errors }) => {
     await page.waitForTimeout(200);
     const size = await page.evaluate(() => {
       const c = document.getElementById('view');
@@ -71,7 +60,7 @@ test('the drawing buffer follows the canvas size and devicePixelRatio 2', async 
 });
 
 test('window.lab is the Lab the page drives: a goto through it moves the drawn arm', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     const before = await page.evaluate(() => window.labView.view.linkPoints());
     // The page itself advances the lab in real time (SwiftShader draws few frames a second headless).
     const t0 = await page.evaluate(() => window.lab.state().time);

@@ -2,22 +2,11 @@
 // gizmo's x arrow moves the goal along x and the arm follows; dragging a rotate ring turns the goal
 // without moving it; dragging empty space orbits the camera and leaves the goal alone; the wrist-lock
 // overlay is drawn at the ready pose.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, withLab, screenshot, pixel } from './harness.mjs';
+import { labSuite, withLab, screenshot, pixel } from './harness.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  server?.stop();
-});
+const suite = labSuite();
 
 /** Waits for two animation frames, so that queued input and state changes are drawn. */
 const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -44,7 +33,7 @@ async function gotoPose(page) {
 }
 
 test('dragging the x arrow moves the goal along x only, and the arm follows', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     await gotoPose(page);
     const before = await page.evaluate(() => window.lab.state());
     const h = await page.evaluate(() => window.labView.gizmoHandles());
@@ -70,7 +59,7 @@ test('dragging the x arrow moves the goal along x only, and the arm follows', as
 });
 
 test('dragging a rotate ring turns the goal without moving it', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     await gotoPose(page);
     const before = await page.evaluate(() => window.lab.state().goal);
     const h = await page.evaluate(() => window.labView.gizmoHandles());
@@ -88,7 +77,7 @@ test('dragging a rotate ring turns the goal without moving it', async () => {
 });
 
 test('dragging empty space orbits the camera and leaves the goal alone', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     await gotoPose(page);
     const goal = await page.evaluate(() => window.lab.state().goal);
     const before = await page.evaluate(() => window.labView.view.linkPoints());
@@ -108,7 +97,7 @@ test('dragging empty space orbits the camera and leaves the goal alone', async (
 });
 
 test('the wrist-lock overlay is drawn at the ready pose and gone after a goto away', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     const cyanNearWrist = async (name) => {
       const png = await screenshot(page, name);
       const box = await page.locator('#view').boundingBox();

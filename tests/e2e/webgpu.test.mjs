@@ -1,15 +1,11 @@
 // The page once with WebGPU: Chromium with a window under Xvfb (headless WebGPU frames never reach the
 // canvas, TOOLCHAIN.md) and --enable-unsafe-webgpu; the backend must be webgpu and the arm drawn.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import { startServer, launch, withLab, screenshot, litFraction, pixel } from './harness.mjs';
+import { labSuite, withLab, screenshot, litFraction, pixel } from './harness.mjs';
 
-let server;
-let xvfb;
-let browser;
-let display;
 
 /** Starts Xvfb on the first free display from :91 and resolves once its socket exists. */
 async function startXvfb() {
@@ -25,24 +21,20 @@ async function startXvfb() {
   throw new Error('could not start Xvfb');
 }
 
-before(async () => {
-  server = await startServer();
-  ({ child: xvfb, display } = await startXvfb());
-  browser = await launch({
+const suite = labSuite(
+  ({ display }) => ({
     headless: false,
     extraArgs: ['--enable-unsafe-webgpu', '--ignore-gpu-blocklist', '--window-size=1280,800'],
     env: { ...process.env, DISPLAY: display },
-  });
-});
-
-after(async () => {
-  await browser?.close();
-  xvfb?.kill();
-  server?.stop();
-});
+  }),
+  async () => {
+    const { child, display } = await startXvfb();
+    return { display, teardown: () => child.kill() };
+  },
+);
 
 test('with WebGPU available the page uses it and draws the arm', async () => {
-  await withLab(browser, server.url, {}, async ({ page, errors }) => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     const backend = await page.evaluate(() => window.labView.backend);
     assert.equal(backend, 'webgpu', `expected the WebGPU backend, got ${backend}`);
     await page.waitForTimeout(500);

@@ -4,7 +4,7 @@
 //! det J = a2 · head · elbow · wrist, with the three functions below.
 
 use super::kinematics::Kinematics;
-use super::puma560::{A2, A3, D4};
+use super::puma560::{A2, A3, D4, Q_MAX, Q_MIN};
 use crate::math::{Joints, Vec3};
 
 /// The three singularity functions at one configuration [m, m, 1].
@@ -58,4 +58,15 @@ pub fn elbow_direction(kin: &Kinematics) -> Vec3 {
 /// Wrist lock's singular direction: rotation about x4 (angular), in the base frame.
 pub fn wrist_direction(kin: &Kinematics) -> Vec3 {
     kin.base_from_link[3].axis(0)
+}
+
+/// q2 that puts the wrist centre over the base axis (head = 0) for a given q3, within the joint limits:
+/// head = c2 (a2 + a3 c3 + d4 s3) + s2 (d4 c3 − a3 s3) = 0.
+pub fn head_lock_q2(q3: f64) -> f64 {
+    let (s3, c3) = q3.sin_cos();
+    let q2 = (-(A2 + A3 * c3 + D4 * s3)).atan2(D4 * c3 - A3 * s3);
+    [q2, q2 - core::f64::consts::PI, q2 + core::f64::consts::PI]
+        .into_iter()
+        .find(|q| (Q_MIN[1]..=Q_MAX[1]).contains(q))
+        .expect("a head-lock q2 within the limits")
 }
