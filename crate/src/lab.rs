@@ -305,6 +305,11 @@ impl Lab {
         self.set_goal(preset.goal.position, Some([q.w, q.i, q.j, q.k]))
     }
 
+    /// The controller's command at the last tick (before clamping) [N·m].
+    pub fn tau_commanded(&self) -> &Joints {
+        &self.tau_commanded
+    }
+
     /// The operational-space goal.
     pub fn goal(&self) -> &Pose {
         &self.goal

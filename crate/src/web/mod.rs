@@ -19,6 +19,9 @@ use std::collections::VecDeque;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+pub mod panel;
+use panel::{Command, Panel};
+
 /// Sends Rust panics to the browser console (once).
 fn install_panic_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
@@ -85,6 +88,13 @@ pub struct View {
     trail: VecDeque<Vec3>,
     trail_buffer: Vec<Vec3>,
     last_time: f64,
+    /// The lab panel, when the page has one (`#panel`).
+    panel: Option<Panel>,
+    paused: bool,
+    /// Simulated seconds per real second.
+    speed: f64,
+    /// Simulated over real time, smoothed over frames.
+    real_time_factor: f64,
 }
 
 /// Starts the 3D view on `canvas` (WebGPU when available, WebGL2 otherwise).
@@ -112,6 +122,10 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         trail: VecDeque::with_capacity(TRAIL_LENGTH + 1),
         trail_buffer: Vec::with_capacity(TRAIL_LENGTH + 1),
         last_time: 0.0,
+        panel: web_sys::window().and_then(|w| w.document()).and_then(|d| Panel::new(&d)),
+        paused: false,
+        speed: 1.0,
+        real_time_factor: 1.0,
     })
 }
 
@@ -216,6 +230,32 @@ impl View {
             }
             Input::Wheel { delta } => self.camera.zoom((delta * 0.001).exp()),
             Input::ResetView => self.camera = OrbitCamera::default(),
+        }
+    }
+
+    /// Applies what the panel's controls asked for since the last frame.
+    fn apply_panel(&mut self, lab: &mut crate::lab::Lab) {
+        let Some(panel) = self.panel.as_mut() else { return };
+        for command in panel.take_commands() {
+            match command {
+                Command::Mode(mode) => lab.set_mode(mode),
+                Command::Number(name, text) => panel.apply_number(lab, name, &text),
+                Command::Flag(name, value) => panel.apply_flag(lab, name, value),
+                Command::Preset(name) => {
+                    let _ = lab.load_preset(name);
+                }
+                Command::Reset => {
+                    let _ = lab.reset(None);
+                }
+                Command::TogglePause => {
+                    self.paused = !self.paused;
+                    panel.set_paused(self.paused);
+                }
+                Command::Step => {
+                    let _ = lab.step(1);
+                }
+                Command::Speed(speed) => self.speed = speed,
+            }
         }
     }
 
@@ -342,12 +382,36 @@ impl View {
         self.gizmo_shown = !is_joint_mode(lab.mode());
         self.goal = *lab.goal();
         self.apply_inputs(lab);
+        self.apply_panel(lab);
         let rate = lab.settings().servo_rate;
-        self.owed += if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
+        let real = if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
+        if !self.paused {
+            self.owed += real * self.speed;
+        }
         let ticks = (self.owed * rate).floor();
         self.owed -= ticks / rate;
-        // `ticks` ≤ MAX_FRAME_TIME · 10 kHz, far below the step limit.
-        let _ = lab.step(ticks as u32);
+        // `ticks` ≤ MAX_FRAME_TIME · 4 (speed) · 10 kHz, far below the step limit.
+        // Tick by tick, keeping each joint's peak torque demand over this frame for the panel's bars, so
+        // that a spike between two frames still shows.
+        let mut ran = 0u32;
+        let mut peak = Joints::zeros();
+        for _ in 0..ticks as u32 {
+            if lab.step(1).unwrap_or(0) == 0 {
+                break;
+            }
+            ran += 1;
+            peak = peak.zip_map(lab.tau_commanded(), |p, t| if t.abs() > p.abs() { t } else { p });
+        }
+        if ran == 0 {
+            peak = *lab.tau_commanded();
+        }
+        if elapsed > 0.0 && elapsed.is_finite() {
+            let factor = f64::from(ran) / rate / elapsed;
+            self.real_time_factor += 0.1 * (factor - self.real_time_factor);
+        }
+        if let Some(panel) = self.panel.as_mut() {
+            panel.update(lab, &peak, self.real_time_factor);
+        }
         let state = lab.sim_state();
         self.q = state.q;
         let kin = Kinematics::new(&self.q);

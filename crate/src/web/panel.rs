@@ -1,0 +1,504 @@
+//! The lab panel (the course GUI): mode buttons, settings, singularity indicators, readouts, presets and
+//! the run controls. This module alone owns the panel's DOM. Its listeners only queue `Command`s, which the
+//! frame loop applies to the lab; each frame the panel then reads the lab's state back (one-way).
+
+use crate::control::modes::Mode;
+use crate::lab::Lab;
+use crate::model::singularity::SingularityFunctions;
+use crate::settings::{Settings, range};
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+use web_sys::{Document, Element, HtmlElement, HtmlInputElement};
+
+/// What a panel control asks for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    Mode(Mode),
+    /// A numeric setting, as typed.
+    Number(&'static str, String),
+    /// A boolean setting.
+    Flag(&'static str, bool),
+    Preset(&'static str),
+    Reset,
+    TogglePause,
+    Step,
+    Speed(f64),
+}
+
+/// One numeric setting: its API name, label, unit, range and how it reads and writes `Settings`.
+struct NumberSetting {
+    name: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    range: (f64, f64),
+    get: fn(&Settings) -> f64,
+    set: fn(&mut Settings, f64),
+}
+
+const NUMBERS: [NumberSetting; 13] = [
+    NumberSetting {
+        name: "servoRate",
+        label: "Servo rate",
+        unit: "Hz",
+        range: range::SERVO_RATE,
+        get: |s| s.servo_rate,
+        set: |s, x| s.servo_rate = x,
+    },
+    NumberSetting {
+        name: "kpJoint",
+        label: "kp joint",
+        unit: "1/s²",
+        range: range::KP,
+        get: |s| s.kp_joint[0],
+        set: |s, x| s.kp_joint.fill(x),
+    },
+    NumberSetting {
+        name: "kvJoint",
+        label: "kv joint",
+        unit: "1/s",
+        range: range::KV,
+        get: |s| s.kv_joint[0],
+        set: |s, x| s.kv_joint.fill(x),
+    },
+    NumberSetting {
+        name: "kpOp",
+        label: "kp op",
+        unit: "1/s²",
+        range: range::KP,
+        get: |s| s.kp_op[0],
+        set: |s, x| s.kp_op.fill(x),
+    },
+    NumberSetting {
+        name: "kvOp",
+        label: "kv op",
+        unit: "1/s",
+        range: range::KV,
+        get: |s| s.kv_op[0],
+        set: |s, x| s.kv_op.fill(x),
+    },
+    NumberSetting {
+        name: "dqMax",
+        label: "dq max",
+        unit: "rad/s",
+        range: range::DQ_MAX,
+        get: |s| s.dq_max[0],
+        set: |s, x| s.dq_max.fill(x),
+    },
+    NumberSetting {
+        name: "vMax",
+        label: "v max",
+        unit: "m/s",
+        range: range::V_MAX,
+        get: |s| s.v_max,
+        set: |s, x| s.v_max = x,
+    },
+    NumberSetting {
+        name: "wMax",
+        label: "ω max",
+        unit: "rad/s",
+        range: range::W_MAX,
+        get: |s| s.w_max,
+        set: |s, x| s.w_max = x,
+    },
+    NumberSetting {
+        name: "singularityBound.head",
+        label: "head bound",
+        unit: "m",
+        range: range::LINEAR_BOUND,
+        get: |s| s.singularity_bound.head,
+        set: |s, x| s.singularity_bound.head = x,
+    },
+    NumberSetting {
+        name: "singularityBound.elbow",
+        label: "elbow bound",
+        unit: "m",
+        range: range::LINEAR_BOUND,
+        get: |s| s.singularity_bound.elbow,
+        set: |s, x| s.singularity_bound.elbow = x,
+    },
+    NumberSetting {
+        name: "singularityBound.wrist",
+        label: "wrist bound",
+        unit: "|s5|",
+        range: range::WRIST_BOUND,
+        get: |s| s.singularity_bound.wrist,
+        set: |s, x| s.singularity_bound.wrist = x,
+    },
+    NumberSetting {
+        name: "torqueLimits.2",
+        label: "τ limit joint 2",
+        unit: "N·m",
+        range: range::TORQUE_LIMITS,
+        get: |s| s.torque_limits[1],
+        set: |s, x| s.torque_limits[1] = x,
+    },
+    NumberSetting {
+        name: "torqueLimits.5",
+        label: "τ limit joint 5",
+        unit: "N·m",
+        range: range::TORQUE_LIMITS,
+        get: |s| s.torque_limits[4],
+        set: |s, x| s.torque_limits[4] = x,
+    },
+];
+
+/// The boolean settings: API name, label, read, write.
+type FlagSetting = (&'static str, &'static str, fn(&Settings) -> bool, fn(&mut Settings, bool));
+const FLAGS: [FlagSetting; 4] = [
+    ("torqueLimit", "Torque limit", |s| s.torque_limit, |s, x| s.torque_limit = x),
+    (
+        "singularityHandling",
+        "Singularity handling",
+        |s| s.singularity_handling,
+        |s, x| s.singularity_handling = x,
+    ),
+    ("singularityBlend", "Blend at lock switches", |s| s.singularity_blend, |s, x| s.singularity_blend = x),
+    ("rotorInertia", "Rotor inertia", |s| s.rotor_inertia, |s, x| s.rotor_inertia = x),
+];
+
+/// The panel: its elements and the listeners that keep them alive.
+pub struct Panel {
+    document: Document,
+    commands: Rc<RefCell<Vec<Command>>>,
+    listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
+    readout: Element,
+    bars: Vec<(HtmlElement, Element)>,
+    /// Frames each bar stays red after its joint's demand exceeded the limit (a peak hold, so that a
+    /// one-tick spike is seen).
+    red_hold: [u32; 6],
+    paused: bool,
+}
+
+/// How many frames a bar stays red after an exceedance (about a second).
+const RED_HOLD_FRAMES: u32 = 30;
+
+impl core::fmt::Debug for Panel {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Panel").field("paused", &self.paused).finish_non_exhaustive()
+    }
+}
+
+fn element(document: &Document, tag: &str, class: &str, text: &str) -> Element {
+    let e = document.create_element(tag).expect("create element");
+    if !class.is_empty() {
+        e.set_class_name(class);
+    }
+    if !text.is_empty() {
+        e.set_text_content(Some(text));
+    }
+    e
+}
+
+fn append(parent: &Element, child: &Element) {
+    parent.append_child(child).expect("append");
+}
+
+impl Panel {
+    /// Builds the panel inside the element `#panel`; `None` when the page has none.
+    pub fn new(document: &Document) -> Option<Self> {
+        let root = document.get_element_by_id("panel")?;
+        let mut panel = Panel {
+            document: document.clone(),
+            commands: Rc::new(RefCell::new(Vec::new())),
+            listeners: Vec::new(),
+            readout: element(document, "div", "readout", ""),
+            bars: Vec::new(),
+            red_hold: [0; 6],
+            paused: false,
+        };
+        panel.build(&root);
+        Some(panel)
+    }
+
+    fn listen(
+        &mut self,
+        target: &Element,
+        event: &str,
+        make: impl Fn(&web_sys::Event) -> Option<Command> + 'static,
+    ) {
+        let commands = Rc::clone(&self.commands);
+        let listener = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+            if let Some(command) = make(&e) {
+                commands.borrow_mut().push(command);
+            }
+        });
+        target.add_event_listener_with_callback(event, listener.as_ref().unchecked_ref()).expect("listen");
+        self.listeners.push(listener);
+    }
+
+    fn section(&self, root: &Element, title: &str) -> Element {
+        let section = element(&self.document, "section", "", "");
+        append(&section, &element(&self.document, "h2", "", title));
+        append(root, &section);
+        section
+    }
+
+    fn build(&mut self, root: &Element) {
+        let d = self.document.clone();
+        // Run controls.
+        let run = self.section(root, "Run");
+        let row = element(&d, "div", "row", "");
+        for (label, action, title) in [
+            ("Pause", "pause", "Pause or run the simulation"),
+            ("Step", "step", "Advance one servo tick"),
+            ("Reset", "reset", "Back to the home pose"),
+        ] {
+            let b = element(&d, "button", "", label);
+            b.set_attribute("data-action", action).ok();
+            b.set_attribute("title", title).ok();
+            b.set_attribute("type", "button").ok();
+            append(&row, &b);
+            self.listen(&b, "click", move |_| match action {
+                "pause" => Some(Command::TogglePause),
+                "step" => Some(Command::Step),
+                _ => Some(Command::Reset),
+            });
+        }
+        append(&run, &row);
+        let speed = self.number_input("speed", "Speed", "×", (0.1, 4.0), 1.0);
+        append(&run, &speed.0);
+        self.listen(&speed.1, "change", |e| {
+            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+            input.value().parse::<f64>().ok().filter(|x| (0.1..=4.0).contains(x)).map(Command::Speed)
+        });
+
+        // Modes.
+        let modes = self.section(root, "Controller mode");
+        let grid = element(&d, "div", "grid", "");
+        for mode in Mode::ALL {
+            let b = element(&d, "button", "mode", mode.name());
+            b.set_attribute("data-mode", mode.name()).ok();
+            b.set_attribute("type", "button").ok();
+            b.set_attribute("aria-pressed", "false").ok();
+            append(&grid, &b);
+            self.listen(&b, "click", move |_| Some(Command::Mode(mode)));
+        }
+        append(&modes, &grid);
+
+        // Singularities.
+        let sing = self.section(root, "Singularities");
+        for (name, label) in [("head", "HEAD LOCK"), ("elbow", "ELBOW LOCK"), ("wrist", "WRIST LOCK")] {
+            let light = element(&d, "div", "light", label);
+            light.set_attribute("data-singularity", name).ok();
+            light.set_attribute("data-active", "false").ok();
+            light.set_attribute("role", "status").ok();
+            append(&sing, &light);
+        }
+        let measures = element(&d, "div", "measures", "");
+        measures.set_id("singularity-measures");
+        append(&sing, &measures);
+
+        // Readouts.
+        let state = self.section(root, "State");
+        append(&state, &self.readout);
+        for i in 0..6 {
+            let row = element(&d, "div", "bar-row", "");
+            append(&row, &element(&d, "span", "bar-label", &format!("τ{}", i + 1)));
+            let track = element(&d, "div", "bar-track", "");
+            let bar: HtmlElement = element(&d, "div", "bar", "").dyn_into().expect("div");
+            bar.set_attribute("data-torque-bar", &(i + 1).to_string()).ok();
+            append(&track, &bar);
+            append(&row, &track);
+            let value = element(&d, "span", "bar-value", "");
+            append(&row, &value);
+            append(&state, &row);
+            self.bars.push((bar, value));
+        }
+
+        // Presets.
+        let presets = self.section(root, "Scenarios");
+        let grid = element(&d, "div", "grid", "");
+        for preset in crate::presets::presets() {
+            let b = element(&d, "button", "preset", preset.name);
+            b.set_attribute("data-preset", preset.name).ok();
+            b.set_attribute("title", preset.description).ok();
+            b.set_attribute("type", "button").ok();
+            append(&grid, &b);
+            let name = preset.name;
+            self.listen(&b, "click", move |_| Some(Command::Preset(name)));
+        }
+        append(&presets, &grid);
+
+        // Settings.
+        let settings = self.section(root, "Settings");
+        let defaults = Settings::default();
+        for (name, label, get, _) in FLAGS {
+            let wrapper = element(&d, "label", "flag", "");
+            let input: HtmlInputElement =
+                d.create_element("input").expect("input").dyn_into().expect("input");
+            input.set_type("checkbox");
+            input.set_checked(get(&defaults));
+            input.set_attribute("data-setting", name).ok();
+            append(&wrapper, &input);
+            append(&wrapper, &element(&d, "span", "", label));
+            append(&settings, &wrapper);
+            self.listen(&input, "change", move |e| {
+                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+                Some(Command::Flag(name, input.checked()))
+            });
+        }
+        for setting in &NUMBERS {
+            let (row, input) = self.number_input(
+                setting.name,
+                setting.label,
+                setting.unit,
+                setting.range,
+                (setting.get)(&defaults),
+            );
+            input.set_attribute("data-setting", setting.name).ok();
+            append(&settings, &row);
+            let name = setting.name;
+            self.listen(&input, "change", move |e| {
+                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+                Some(Command::Number(name, input.value()))
+            });
+        }
+    }
+
+    /// A labelled number input with its unit and range shown, and a place for a refusal's reason.
+    fn number_input(
+        &self,
+        name: &str,
+        label: &str,
+        unit: &str,
+        (min, max): (f64, f64),
+        value: f64,
+    ) -> (Element, Element) {
+        let d = &self.document;
+        let row = element(d, "label", "number", "");
+        append(&row, &element(d, "span", "name", label));
+        let input = d.create_element("input").expect("input");
+        input.set_attribute("type", "number").ok();
+        input.set_attribute("step", "any").ok();
+        input.set_attribute("min", &min.to_string()).ok();
+        input.set_attribute("max", &max.to_string()).ok();
+        input.set_attribute("value", &value.to_string()).ok();
+        input.set_attribute("aria-label", &format!("{label} [{unit}], {min} to {max}")).ok();
+        input.set_id(&format!("setting-{name}"));
+        append(&row, &input);
+        append(&row, &element(d, "span", "unit", &format!("{unit} ({min} – {max})")));
+        let reason = element(d, "span", "reason", "");
+        reason.set_attribute("data-reason", name).ok();
+        reason.set_attribute("role", "alert").ok();
+        append(&row, &reason);
+        (row, input)
+    }
+
+    /// The commands queued since the last frame.
+    pub fn take_commands(&mut self) -> Vec<Command> {
+        std::mem::take(&mut *self.commands.borrow_mut())
+    }
+
+    fn reason(&self, name: &str, text: &str) {
+        if let Ok(Some(e)) = self.document.query_selector(&format!("[data-reason=\"{name}\"]")) {
+            e.set_text_content(Some(text));
+        }
+    }
+
+    /// Applies a numeric setting typed into the panel: refused with a visible reason (and the old value put
+    /// back) when it is not a number or out of range; applied otherwise.
+    pub fn apply_number(&self, lab: &mut Lab, name: &str, text: &str) {
+        let Some(setting) = NUMBERS.iter().find(|s| s.name == name) else { return };
+        let mut next = *lab.settings();
+        let result = match text.trim().parse::<f64>() {
+            Ok(x) if x.is_finite() => {
+                (setting.set)(&mut next, x);
+                lab.set_settings(next).map_err(|e| e.to_string())
+            }
+            _ => Err(format!("'{text}' is not a number")),
+        };
+        match result {
+            Ok(()) => self.reason(name, ""),
+            Err(reason) => {
+                self.reason(name, &reason);
+                if let Ok(Some(e)) = self.document.query_selector(&format!("[data-setting=\"{name}\"]"))
+                    && let Ok(input) = e.dyn_into::<HtmlInputElement>()
+                {
+                    input.set_value(&(setting.get)(lab.settings()).to_string());
+                }
+            }
+        }
+    }
+
+    /// Applies a boolean setting.
+    pub fn apply_flag(&self, lab: &mut Lab, name: &str, value: bool) {
+        if let Some((_, _, _, set)) = FLAGS.iter().find(|f| f.0 == name) {
+            let mut next = *lab.settings();
+            set(&mut next, value);
+            let _ = lab.set_settings(next);
+        }
+    }
+
+    /// Shows the lab's state: the mode buttons, the lock lights and measures, the readouts and the
+    /// torque bars, which show each joint's peak demand over the frame's ticks, red when it exceeds the
+    /// limit with the limit switch off (the handout's basic test failing, visibly).
+    pub fn update(&mut self, lab: &Lab, frame_peak: &crate::math::Joints, real_time_factor: f64) {
+        let s = lab.state();
+        let settings = lab.settings();
+        if let Ok(buttons) = self.document.query_selector_all("[data-mode]") {
+            for k in 0..buttons.length() {
+                if let Some(b) = buttons.item(k).and_then(|n| n.dyn_into::<Element>().ok()) {
+                    let on = b.get_attribute("data-mode").as_deref() == Some(s.mode.name());
+                    b.set_attribute("aria-pressed", if on { "true" } else { "false" }).ok();
+                }
+            }
+        }
+        let f = SingularityFunctions::new(&s.q);
+        let b = settings.singularity_bound;
+        for (name, active) in [
+            ("head", s.singularities.head),
+            ("elbow", s.singularities.elbow),
+            ("wrist", s.singularities.wrist),
+        ] {
+            if let Ok(Some(light)) = self.document.query_selector(&format!("[data-singularity=\"{name}\"]")) {
+                light.set_attribute("data-active", if active { "true" } else { "false" }).ok();
+            }
+        }
+        if let Some(m) = self.document.get_element_by_id("singularity-measures") {
+            m.set_text_content(Some(&format!(
+                "n′ = {} · head {:+.3} m (bound {}) · elbow {:+.3} m (bound {}) · wrist {:+.3} (bound {})",
+                6 - s.singularities.count(),
+                f.head,
+                b.head,
+                f.elbow,
+                b.elbow,
+                f.wrist,
+                b.wrist
+            )));
+        }
+        let deg = |v: &crate::math::Joints| {
+            v.iter().map(|x| format!("{:7.1}", x.to_degrees())).collect::<Vec<_>>().join(" ")
+        };
+        let p = s.pose.position;
+        self.readout.set_text_content(Some(&format!(
+            "t {:.3} s   ×{:.2} real time{}\nq  [°]   {}\nq̇ [°/s] {}\nwrist [m] ({:.4}, {:.4}, {:.4})\npeak torque ratio {:.2}{}",
+            s.time,
+            real_time_factor,
+            if self.paused { "   (paused)" } else { "" },
+            deg(&s.q),
+            deg(&s.dq),
+            p.x,
+            p.y,
+            p.z,
+            s.torque_ratio_peak,
+            if s.diverged { format!("\n{}", s.message) } else { String::new() }
+        )));
+        for (i, (bar, value)) in self.bars.iter().enumerate() {
+            let ratio = frame_peak[i].abs() / settings.torque_limits[i];
+            let style = bar.style();
+            style.set_property("width", &format!("{:.1}%", (ratio * 100.0).min(100.0))).ok();
+            let hold = &mut self.red_hold[i];
+            *hold =
+                if ratio > 1.0 && !settings.torque_limit { RED_HOLD_FRAMES } else { hold.saturating_sub(1) };
+            bar.set_attribute("data-over", if *hold > 0 { "true" } else { "false" }).ok();
+            value.set_text_content(Some(&format!("{:+.1} N·m", frame_peak[i])));
+        }
+    }
+
+    /// Records whether the simulation is paused (for the readout).
+    pub fn set_paused(&mut self, paused: bool) {
+        self.paused = paused;
+    }
+}

@@ -1,0 +1,113 @@
+// The lab panel in headless Chromium, used as a student would: mode buttons, settings that round-trip to
+// lab.settings() (and refuse bad numbers visibly), the lock indicators, red torque bars when the handout's
+// basic test fails, and the scenario buttons.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { labSuite, withLab, screenshot } from './harness.mjs';
+
+const suite = labSuite();
+const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const active = (page, name) => page.getAttribute(`[data-singularity="${name}"]`, 'data-active');
+
+test('each mode button switches the mode', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    const modes = await page.evaluate(() => window.lab.constructor.modes());
+    assert.equal(modes.length, 10);
+    for (const mode of modes) {
+      await page.click(`[data-mode="${mode}"]`);
+      await frames(page);
+      assert.equal(await page.evaluate(() => window.lab.state().mode), mode, `the ${mode} button`);
+      assert.equal(await page.getAttribute(`[data-mode="${mode}"]`, 'aria-pressed'), 'true', `${mode} shows as pressed`);
+    }
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
+
+test('settings round-trip to lab.settings(), and a bad number is refused with a reason', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await page.fill('[data-setting="kpJoint"]', '300');
+    await page.press('[data-setting="kpJoint"]', 'Enter');
+    await page.check('[data-setting="torqueLimit"]');
+    await frames(page);
+    let s = await page.evaluate(() => window.lab.settings());
+    assert.deepEqual(s.kpJoint, [300, 300, 300, 300, 300, 300]);
+    assert.equal(s.torqueLimit, true);
+    await page.fill('[data-setting="singularityBound.elbow"]', '0.1');
+    await page.press('[data-setting="singularityBound.elbow"]', 'Enter');
+    await frames(page);
+    assert.equal((await page.evaluate(() => window.lab.settings())).singularityBound.elbow, 0.1);
+    // A bad value: refused, the reason shown, the old value back in the field, nothing changed.
+    const before = JSON.stringify(await page.evaluate(() => window.lab.settings()));
+    await page.fill('[data-setting="kvJoint"]', '-5');
+    await page.press('[data-setting="kvJoint"]', 'Enter');
+    await frames(page);
+    const reason = await page.textContent('[data-reason="kvJoint"]');
+    assert.match(reason, /kvJoint\[0\] = -5 is out of range \[0, 200\]/);
+    assert.ok(await page.isVisible('[data-reason="kvJoint"]'), 'the reason is visible');
+    assert.equal(await page.inputValue('[data-setting="kvJoint"]'), '40', 'the old value is back');
+    assert.equal(JSON.stringify(await page.evaluate(() => window.lab.settings())), before, 'a refused value changed the settings');
+    await screenshot(page, 'panel-refused-setting');
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
+
+test('the wrist indicator is lit at the ready pose and goes dark after a goto away', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await frames(page);
+    assert.equal(await active(page, 'wrist'), 'true', 'wrist lock at the ready pose');
+    await page.evaluate(() => {
+      const far = window.lab.constructor.presets().find((p) => p.name === 'far-from-singular');
+      window.lab.setMode('goto');
+      window.lab.setGoal({ position: far.position, orientation: far.orientation });
+      window.lab.step(5000);
+    });
+    await frames(page);
+    for (const name of ['head', 'elbow', 'wrist']) assert.equal(await active(page, name), 'false', `${name} after the goto`);
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
+
+test('with handling off a singular preset shows red torque bars; with handling on it does not', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    const redBars = async () => page.locator('[data-torque-bar][data-over="true"]').count();
+    // The page runs the lab in real time; watch the bars as a person would, frame by frame.
+    const watch = async (seconds, stop) => {
+      let most = 0;
+      const end = Date.now() + seconds * 1000;
+      while (Date.now() < end) {
+        await frames(page);
+        most = Math.max(most, await redBars());
+        if (stop(most)) break;
+      }
+      return most;
+    };
+    await page.uncheck('[data-setting="singularityHandling"]');
+    await page.click('[data-preset="ready-all-three"]');
+    const off = await watch(8, (n) => n > 0);
+    assert.ok(off > 0, 'no torque bar turned red with handling off');
+    await screenshot(page, 'panel-handling-off-red-bars');
+    await page.check('[data-setting="singularityHandling"]');
+    await page.click('[data-preset="ready-all-three"]');
+    const on = await watch(4, () => false);
+    const t = await page.evaluate(() => window.lab.state().time);
+    assert.equal(on, 0, `red torque bars with handling on (watched until t = ${t.toFixed(2)} s)`);
+    assert.ok(t > 1, `the page simulated only ${t} s while watched`);
+    await screenshot(page, 'panel-handling-on');
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
+
+test('a preset button loads its start', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    const preset = await page.evaluate(() => window.lab.constructor.presets().find((p) => p.name === 'elbow-lock-near'));
+    await page.click('[data-pause], [data-action="pause"]');
+    await page.click('[data-preset="elbow-lock-near"]');
+    await frames(page);
+    const s = await page.evaluate(() => window.lab.state());
+    assert.deepEqual(s.q, preset.q0, 'the preset start');
+    assert.equal(s.mode, 'goto');
+    assert.deepEqual(s.goal.position, preset.position);
+    assert.equal(await active(page, 'elbow'), 'true', 'the elbow light is on at the elbow-lock start');
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
