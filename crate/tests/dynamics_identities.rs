@@ -51,6 +51,7 @@ fn rnea_equals_crba_plus_b_plus_g() {
         let two_pass = coriolis_torque(&kin, &qd) + gravity_torque(&kin);
         assert!(max_abs((one_pass - two_pass).iter().copied()) < 1e-12, "b+G in one pass differs");
     }
+    eprintln!("RNEA vs A q̈ + b + G over {SAMPLES} samples: worst {worst:.2e} N·m");
     assert!(worst < 1e-10, "worst RNEA/CRBA error {worst:e}");
 }
 
@@ -82,12 +83,15 @@ fn mass_matrix_from_energy(kin: &Kinematics) -> MassMatrix {
 #[wasm_bindgen_test(unsupported = test)]
 fn crba_equals_com_jacobian_energy_form() {
     let mut rng = Rng::new(3);
+    let mut worst = 0.0f64;
     for _ in 0..SAMPLES {
         let q = rng.q();
         let kin = Kinematics::new(&q);
         let err = max_abs((mass_matrix(&kin) - mass_matrix_from_energy(&kin)).iter().copied());
+        worst = worst.max(err);
         assert!(err < 1e-12, "CRBA vs energy form at {q:?}: error {err:e} kg·m²");
     }
+    eprintln!("CRBA vs Σ m JvᵀJv + JωᵀIJω: worst {worst:.2e} kg·m²");
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -110,6 +114,7 @@ fn gravity_is_gradient_of_potential_energy() {
             assert!(err < 1e-6, "G[{i}] = {} vs ∂V/∂q = {dv} at {q:?}: error {err:e}", g[i]);
         }
     }
+    eprintln!("G vs ∂V/∂q: worst {worst:.2e} N·m");
     assert!(worst < 1e-6, "worst |G − ∂V/∂q| {worst:e} N·m");
 }
 
@@ -151,6 +156,7 @@ fn coriolis_equals_christoffel_form_and_power_identity_holds() {
         worst_power = worst_power.max(power.abs());
         assert!(power.abs() < 1e-6, "q̇ᵀb − ½q̇ᵀȦq̇ = {power:e} W at q={q:?}");
     }
+    eprintln!("b vs Christoffel form: worst {worst_b:.2e} N·m; power identity: worst {worst_power:.2e} W");
     assert!(worst_b < 1e-6 && worst_power < 1e-6, "worst b {worst_b:e}, worst power {worst_power:e}");
 }
 

@@ -102,6 +102,7 @@ fn jacobians_equal_finite_differences_of_forward_kinematics() {
         assert!(err_flange < 1e-8, "flange J vs finite differences at {q:?}: {err_flange:e}");
         assert!(kin.jacobian().fixed_view::<3, 3>(0, 3).iter().all(|&x| x == 0.0), "upper-right block");
     }
+    eprintln!("J (wrist and flange) vs finite differences: worst {worst:.2e}");
     assert!(worst < 1e-8, "worst Jacobian error {worst:e}");
 }
 

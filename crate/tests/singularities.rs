@@ -13,13 +13,16 @@ use wasm_bindgen_test::wasm_bindgen_test;
 #[wasm_bindgen_test(unsupported = test)]
 fn determinant_equals_factorised_formula() {
     let mut rng = Rng::new(8);
+    let mut worst = 0.0f64;
     for _ in 0..500 {
         let q = rng.q();
         let det = Kinematics::new(&q).jacobian().determinant();
         let formula = SingularityFunctions::new(&q).det_jacobian();
         let err = (det - formula).abs();
+        worst = worst.max(err);
         assert!(err < 1e-14 + 1e-10 * det.abs(), "det J {det:e} vs formula {formula:e} at {q:?}");
     }
+    eprintln!("det J vs a2 · head · elbow · s5 over 500 samples: worst {worst:.2e}");
 }
 
 /// |uᵀ J| / |u| for a candidate left null vector u.

@@ -233,6 +233,12 @@ impl View {
         }
     }
 
+    /// Takes the goal, and whether the gizmo shows (not in joint-space modes), from the lab.
+    fn follow(&mut self, lab: &crate::lab::Lab) {
+        self.goal = *lab.goal();
+        self.gizmo_shown = !is_joint_mode(lab.mode());
+    }
+
     /// Applies what the panel's controls asked for since the last frame.
     fn apply_panel(&mut self, lab: &mut crate::lab::Lab) {
         let Some(panel) = self.panel.as_mut() else { return };
@@ -379,8 +385,8 @@ impl View {
     /// rate (at most `MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let lab = lab.core_mut();
-        self.gizmo_shown = !is_joint_mode(lab.mode());
-        self.goal = *lab.goal();
+        // Input is picked against what the lab shows now (a script may have changed it since the last frame).
+        self.follow(lab);
         self.apply_inputs(lab);
         self.apply_panel(lab);
         let rate = lab.settings().servo_rate;
@@ -416,8 +422,7 @@ impl View {
         self.q = state.q;
         let kin = Kinematics::new(&self.q);
         self.update_trail(state.time, kin.p_wrist_in_base());
-        self.goal = *lab.goal();
-        self.gizmo_shown = !is_joint_mode(lab.mode());
+        self.follow(lab);
         self.trail_buffer.clear();
         self.trail_buffer.extend(self.trail.iter().copied());
         let gizmo = self.gizmo_shown.then(|| GizmoView {

@@ -165,6 +165,12 @@ pub struct Panel {
     listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
     readout: Element,
     bars: Vec<(HtmlElement, Element)>,
+    /// The mode buttons, the three lock lights and the measures line, kept so that a frame touches the DOM
+    /// only where something changed.
+    mode_buttons: Vec<(Mode, Element)>,
+    lights: Vec<Element>,
+    measures: Option<Element>,
+    shown: (Option<Mode>, [bool; 3]),
     /// Frames each bar stays red after its joint's demand exceeded the limit (a peak hold, so that a
     /// one-tick spike is seen).
     red_hold: [u32; 6],
@@ -205,6 +211,10 @@ impl Panel {
             listeners: Vec::new(),
             readout: element(document, "div", "readout", ""),
             bars: Vec::new(),
+            mode_buttons: Vec::new(),
+            lights: Vec::new(),
+            measures: None,
+            shown: (None, [false; 3]),
             red_hold: [0; 6],
             paused: false,
         };
@@ -274,6 +284,7 @@ impl Panel {
             b.set_attribute("aria-pressed", "false").ok();
             append(&grid, &b);
             self.listen(&b, "click", move |_| Some(Command::Mode(mode)));
+            self.mode_buttons.push((mode, b));
         }
         append(&modes, &grid);
 
@@ -285,10 +296,12 @@ impl Panel {
             light.set_attribute("data-active", "false").ok();
             light.set_attribute("role", "status").ok();
             append(&sing, &light);
+            self.lights.push(light);
         }
         let measures = element(&d, "div", "measures", "");
         measures.set_id("singularity-measures");
         append(&sing, &measures);
+        self.measures = Some(measures);
 
         // Readouts.
         let state = self.section(root, "State");
@@ -437,26 +450,23 @@ impl Panel {
     pub fn update(&mut self, lab: &Lab, frame_peak: &crate::math::Joints, real_time_factor: f64) {
         let s = lab.state();
         let settings = lab.settings();
-        if let Ok(buttons) = self.document.query_selector_all("[data-mode]") {
-            for k in 0..buttons.length() {
-                if let Some(b) = buttons.item(k).and_then(|n| n.dyn_into::<Element>().ok()) {
-                    let on = b.get_attribute("data-mode").as_deref() == Some(s.mode.name());
-                    b.set_attribute("aria-pressed", if on { "true" } else { "false" }).ok();
-                }
+        let locks = [s.singularities.head, s.singularities.elbow, s.singularities.wrist];
+        let shown = &mut self.shown;
+        if shown.0 != Some(s.mode) {
+            for (mode, button) in &self.mode_buttons {
+                button.set_attribute("aria-pressed", if *mode == s.mode { "true" } else { "false" }).ok();
             }
+            shown.0 = Some(s.mode);
+        }
+        if shown.1 != locks {
+            for (light, active) in self.lights.iter().zip(locks) {
+                light.set_attribute("data-active", if active { "true" } else { "false" }).ok();
+            }
+            shown.1 = locks;
         }
         let f = SingularityFunctions::new(&s.q);
         let b = settings.singularity_bound;
-        for (name, active) in [
-            ("head", s.singularities.head),
-            ("elbow", s.singularities.elbow),
-            ("wrist", s.singularities.wrist),
-        ] {
-            if let Ok(Some(light)) = self.document.query_selector(&format!("[data-singularity=\"{name}\"]")) {
-                light.set_attribute("data-active", if active { "true" } else { "false" }).ok();
-            }
-        }
-        if let Some(m) = self.document.get_element_by_id("singularity-measures") {
+        if let Some(m) = &self.measures {
             m.set_text_content(Some(&format!(
                 "n′ = {} · head {:+.3} m (bound {}) · elbow {:+.3} m (bound {}) · wrist {:+.3} (bound {})",
                 6 - s.singularities.count(),
