@@ -40,7 +40,7 @@ impl Locks {
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
-use crate::model::singularity::{elbow_direction, head_direction, wrist_direction};
+use crate::model::singularity::{elbow_direction, wrist_direction};
 use crate::settings::Settings;
 use crate::sim::Dynamics;
 use nalgebra::{Matrix6, Vector6};
@@ -92,14 +92,10 @@ pub struct SingularDirections {
 }
 
 impl SingularDirections {
-    /// The directions at `kin` (head from q1, elbow from the wrist centre, wrist from frame 4).
+    /// The directions at `kin`: head y1 (frame 1's y axis, (−s1, c1, 0)), elbow from the wrist centre,
+    /// wrist x4.
     pub fn new(kin: &Kinematics) -> Self {
-        let q1 = kin.sin_q[0].atan2(kin.cos_q[0]);
-        Self {
-            head: head_direction(&Joints::new(q1, 0.0, 0.0, 0.0, 0.0, 0.0)),
-            elbow: elbow_direction(kin),
-            wrist: wrist_direction(kin),
-        }
+        Self { head: kin.base_from_link[0].axis(1), elbow: elbow_direction(kin), wrist: wrist_direction(kin) }
     }
 }
 
