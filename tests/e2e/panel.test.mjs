@@ -111,3 +111,25 @@ test('a preset button loads its start', async () => {
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
+
+test('the joint-goal sliders set the joint goal, and jgoto follows it', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await page.click('[data-mode="jgoto"]');
+    await page.evaluate(() => {
+      const slider = document.querySelector('[data-joint-goal="0"]');
+      slider.value = '0.5';
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await frames(page);
+    const goal = await page.evaluate(() => window.lab.state().jointGoal);
+    assert.ok(Math.abs(goal[0] - 0.5) < 1e-9, `joint 1 goal ${goal[0]} after the slider`);
+    assert.ok(Math.abs(goal[1] + Math.PI / 2) < 1e-9, 'the other joints keep their goal');
+    const q1 = await page.evaluate(() => { window.lab.step(4000); return window.lab.state().q[0]; });
+    assert.ok(Math.abs(q1 - 0.5) < 1e-3, `jgoto took joint 1 to ${q1}`);
+    // The sliders show a goal set from script too.
+    await page.evaluate(() => window.lab.setJointGoal([0.2, -1.2, 1.1, 0.3, 0.4, 0.5]));
+    await frames(page);
+    assert.equal(await page.inputValue('[data-joint-goal="5"]'), '0.5');
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});

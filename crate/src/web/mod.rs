@@ -247,6 +247,11 @@ impl View {
                 Command::Mode(mode) => lab.set_mode(mode),
                 Command::Number(name, text) => panel.apply_number(lab, name, &text),
                 Command::Flag(name, value) => panel.apply_flag(lab, name, value),
+                Command::JointGoal(i, value) => {
+                    let mut goal = *lab.joint_goal();
+                    goal[i] = value;
+                    let _ = lab.set_joint_goal(goal);
+                }
                 Command::Preset(name) => {
                     let _ = lab.load_preset(name);
                 }

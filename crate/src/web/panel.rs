@@ -4,6 +4,7 @@
 
 use crate::control::modes::Mode;
 use crate::lab::Lab;
+use crate::model::puma560::{Q_MAX, Q_MIN};
 use crate::model::singularity::SingularityFunctions;
 use crate::settings::{Settings, range};
 use std::cell::RefCell;
@@ -21,6 +22,8 @@ pub enum Command {
     /// A boolean setting.
     Flag(&'static str, bool),
     Preset(&'static str),
+    /// One joint of the joint goal [rad].
+    JointGoal(usize, f64),
     Reset,
     TogglePause,
     Step,
@@ -171,6 +174,9 @@ pub struct Panel {
     lights: Vec<Element>,
     measures: Option<Element>,
     shown: (Option<Mode>, [bool; 3]),
+    /// The joint-goal sliders and their value labels, and the goal they last showed.
+    joint_goal: Vec<(HtmlInputElement, Element)>,
+    shown_joint_goal: Option<crate::math::Joints>,
     /// Frames each bar stays red after its joint's demand exceeded the limit (a peak hold, so that a
     /// one-tick spike is seen).
     red_hold: [u32; 6],
@@ -215,6 +221,8 @@ impl Panel {
             lights: Vec::new(),
             measures: None,
             shown: (None, [false; 3]),
+            joint_goal: Vec::new(),
+            shown_joint_goal: None,
             red_hold: [0; 6],
             paused: false,
         };
@@ -318,6 +326,31 @@ impl Panel {
             append(&row, &value);
             append(&state, &row);
             self.bars.push((bar, value));
+        }
+
+        // Joint goal (the joint-space modes' goal), one slider per joint over its range.
+        let goal = self.section(root, "Joint goal");
+        for i in 0..6 {
+            let row = element(&d, "label", "slider", "");
+            append(&row, &element(&d, "span", "name", &format!("q{}", i + 1)));
+            let input: HtmlInputElement =
+                d.create_element("input").expect("input").dyn_into().expect("input");
+            input.set_type("range");
+            input.set_attribute("min", &Q_MIN[i].to_string()).ok();
+            input.set_attribute("max", &Q_MAX[i].to_string()).ok();
+            // Continuous: a fixed step would snap values to the range's minimum plus multiples of it.
+            input.set_attribute("step", "any").ok();
+            input.set_attribute("data-joint-goal", &i.to_string()).ok();
+            input.set_attribute("aria-label", &format!("joint {} goal [rad]", i + 1)).ok();
+            append(&row, &input);
+            let value = element(&d, "span", "unit", "");
+            append(&row, &value);
+            append(&goal, &row);
+            self.listen(&input, "input", move |e| {
+                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+                input.value().parse::<f64>().ok().map(|x| Command::JointGoal(i, x))
+            });
+            self.joint_goal.push((input, value));
         }
 
         // Presets.
@@ -463,6 +496,13 @@ impl Panel {
                 light.set_attribute("data-active", if active { "true" } else { "false" }).ok();
             }
             shown.1 = locks;
+        }
+        if self.shown_joint_goal != Some(s.joint_goal) {
+            for (i, (input, value)) in self.joint_goal.iter().enumerate() {
+                input.set_value(&s.joint_goal[i].to_string());
+                value.set_text_content(Some(&format!("{:.1}°", s.joint_goal[i].to_degrees())));
+            }
+            self.shown_joint_goal = Some(s.joint_goal);
         }
         let f = SingularityFunctions::new(&s.q);
         let b = settings.singularity_bound;
