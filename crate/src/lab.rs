@@ -106,8 +106,7 @@ impl Lab {
     pub fn set_settings(&mut self, settings: Settings) -> Result<(), InputError> {
         settings.validate()?;
         self.settings = settings;
-        self.locks =
-            Locks::detect(&SingularityFunctions::new(&self.state.q), &self.settings.singularity_bound);
+        self.detect_locks();
         Ok(())
     }
 
@@ -120,10 +119,7 @@ impl Lab {
         let pose = Pose::of(&Kinematics::new(&q));
         self.joint_goal = q;
         self.goal = pose;
-        self.hold_joints = q;
-        self.hold_pose = pose;
-        self.trajectory = None;
-        self.locks = Locks::detect(&SingularityFunctions::new(&q), &self.settings.singularity_bound);
+        self.detect_locks();
         let d = Dynamics::new(&self.state, self.settings.rotor_inertia);
         self.tau = d.b_plus_g;
         self.tau_commanded = d.b_plus_g;
@@ -138,6 +134,12 @@ impl Lab {
     pub fn set_mode(&mut self, mode: Mode) {
         self.mode = mode;
         self.start_mode();
+    }
+
+    /// The lock flags from scratch (no hysteresis history), after a reset or a change of bounds.
+    fn detect_locks(&mut self) {
+        self.locks =
+            Locks::detect(&SingularityFunctions::new(&self.state.q), &self.settings.singularity_bound);
     }
 
     fn current_pose(&self) -> Pose {
@@ -179,9 +181,6 @@ impl Lab {
     /// Sets the operational-space goal: wrist-centre position [m] and, optionally, R06 as a quaternion
     /// [w, x, y, z] (normalised here; default: keep the current orientation goal).
     pub fn set_goal(&mut self, position: Vec3, orientation: Option<[f64; 4]>) -> Result<(), InputError> {
-        for i in 0..3 {
-            check_range("position", Some(i), position[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
-        }
         let orientation = match orientation {
             None => self.goal.orientation,
             Some([w, x, y, z]) => {
@@ -198,7 +197,15 @@ impl Lab {
                 UnitQuaternion::from_quaternion(q)
             }
         };
-        self.goal = Pose { position, orientation };
+        self.set_goal_pose(Pose { position, orientation })
+    }
+
+    /// Sets the operational-space goal pose (the position within the accepted box; beyond reach is allowed).
+    pub fn set_goal_pose(&mut self, goal: Pose) -> Result<(), InputError> {
+        for i in 0..3 {
+            check_range("position", Some(i), goal.position[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
+        }
+        self.goal = goal;
         if self.mode == Mode::Track {
             self.plan_track();
         }
@@ -301,8 +308,7 @@ impl Lab {
         };
         self.reset(Some(preset.q0))?;
         self.set_mode(Mode::Goto);
-        let q = preset.goal.orientation.quaternion();
-        self.set_goal(preset.goal.position, Some([q.w, q.i, q.j, q.k]))
+        self.set_goal_pose(preset.goal)
     }
 
     /// The controller's command at the last tick (before clamping) [N·m].

@@ -83,15 +83,18 @@ pub fn joint_pd(d: &Dynamics, q_goal: &Joints, s: &Settings) -> Joints {
     -s.kp_joint.component_mul(&(d.q - q_goal)) - s.kv_joint.component_mul(&d.dq)
 }
 
-/// Velocity-saturated joint command −kv(q̇ − q̇_d), q̇_d = (kp/kv)(q_d − q) clipped per joint to dqMax.
-pub fn joint_goto(d: &Dynamics, q_goal: &Joints, s: &Settings) -> Joints {
+/// Velocity-saturated joint command −kv(q̇ − q̇_d) toward a joint displacement `delta` = q_d − q, with
+/// q̇_d = (kp/kv) delta clipped per joint to dqMax (zero command when kv = 0) [rad/s²].
+pub fn joint_velocity_saturated(dq: &Joints, delta: &Joints, s: &Settings) -> Joints {
     Joints::from_fn(|i, _| {
-        let error = q_goal[i] - d.q[i];
         let (kp, kv, limit) = (s.kp_joint[i], s.kv_joint[i], s.dq_max[i]);
-        let dq_desired =
-            if kv > 0.0 { (kp / kv * error).clamp(-limit, limit) } else { limit * error.signum() };
-        -kv * (d.dq[i] - dq_desired)
+        if kv > 0.0 { -kv * (dq[i] - (kp / kv * delta[i]).clamp(-limit, limit)) } else { 0.0 }
     })
+}
+
+/// The joint goto command: velocity-saturated toward the joint goal.
+pub fn joint_goto(d: &Dynamics, q_goal: &Joints, s: &Settings) -> Joints {
+    joint_velocity_saturated(&d.dq, &(q_goal - d.q), s)
 }
 
 fn split(v: &Vector6<f64>) -> (Vec3, Vec3) {

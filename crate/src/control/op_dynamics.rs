@@ -35,8 +35,8 @@ pub fn solve_jacobian(d: &Dynamics, x: &Vector6<f64>) -> Joints {
 /// Λ = (J A⁻¹ Jᵀ)⁻¹ = J⁻ᵀ A J⁻¹, so Jᵀ Λ = A J⁻¹. The Coriolis/centrifugal and gravity terms are the exact
 /// ones, μ = J̄ᵀ b − Λ J̇ q̇ and p = J̄ᵀ G with J̄ = A⁻¹ Jᵀ Λ; for a square, non-singular J, Jᵀ J̄ᵀ = I, so
 /// τ = A J⁻¹ (f′ − J̇ q̇) + b + G and the closed loop is exactly ẍ = f′.
-pub fn op_dynamics_plain(d: &Dynamics, f_prime: &Vector6<f64>) -> Joints {
-    let bias = d.kin.bias_acceleration(&d.dq);
+/// `bias` is J̇ q̇ (`Kinematics::bias_acceleration`), computed once per tick by the caller.
+pub fn op_dynamics_plain(d: &Dynamics, f_prime: &Vector6<f64>, bias: &Vector6<f64>) -> Joints {
     d.a * solve_jacobian(d, &(f_prime - bias)) + d.b_plus_g
 }
 
@@ -52,6 +52,7 @@ pub fn op_dynamics_plain(d: &Dynamics, f_prime: &Vector6<f64>) -> Joints {
 pub fn op_dynamics_singular(
     d: &Dynamics,
     f_prime: &Vector6<f64>,
+    bias: &Vector6<f64>,
     dx: &Vector6<f64>,
     settings: &Settings,
     locks: &Locks,
@@ -72,7 +73,6 @@ pub fn op_dynamics_singular(
         None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
     };
     // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
-    let bias = d.kin.bias_acceleration(&d.dq);
     let gamma_0 = get_escape_torque(d, dx, locks, settings);
     let task = lambda_r * (selection.s * (f_prime - bias));
     // (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 = Γ0 − J_rᵀ Λ_r (J_r A⁻¹ Γ0), and J_r A⁻¹ = (A⁻¹ J_rᵀ)ᵀ.
@@ -98,23 +98,25 @@ pub fn op_dynamics(
     locks: &Locks,
     weights: &Weights,
 ) -> Joints {
+    // J̇ q̇ once per tick, however many laws are blended.
+    let bias = d.kin.bias_acceleration(&d.dq);
     if !settings.singularity_handling {
-        return op_dynamics_plain(d, f_prime);
+        return op_dynamics_plain(d, f_prime, &bias);
     }
     if !settings.singularity_blend {
         return if locks.count() == 0 {
-            op_dynamics_plain(d, f_prime)
+            op_dynamics_plain(d, f_prime, &bias)
         } else {
-            op_dynamics_singular(d, f_prime, dx, settings, locks)
+            op_dynamics_singular(d, f_prime, &bias, dx, settings, locks)
         };
     }
     let w = [weights.head, weights.elbow, weights.wrist];
     if w.iter().all(|&x| x == 0.0) {
-        return op_dynamics_plain(d, f_prime);
+        return op_dynamics_plain(d, f_prime, &bias);
     }
     if w.iter().all(|&x| x == 0.0 || x == 1.0) {
         let subset = Locks { head: w[0] == 1.0, elbow: w[1] == 1.0, wrist: w[2] == 1.0 };
-        return op_dynamics_singular(d, f_prime, dx, settings, &subset);
+        return op_dynamics_singular(d, f_prime, &bias, dx, settings, &subset);
     }
     let mut tau = Joints::zeros();
     for bits in 0..8u8 {
@@ -125,9 +127,9 @@ pub fn op_dynamics(
         }
         let subset = Locks { head: inside[0], elbow: inside[1], wrist: inside[2] };
         let law = if bits == 0 {
-            op_dynamics_plain(d, f_prime)
+            op_dynamics_plain(d, f_prime, &bias)
         } else {
-            op_dynamics_singular(d, f_prime, dx, settings, &subset)
+            op_dynamics_singular(d, f_prime, &bias, dx, settings, &subset)
         };
         tau += law * share;
     }

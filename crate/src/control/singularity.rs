@@ -254,10 +254,5 @@ pub fn escape_displacement(
 /// caller passes the pose error itself (what f′/kp stands for).
 pub fn get_escape_torque(d: &Dynamics, dx: &Vector6<f64>, locks: &Locks, s: &Settings) -> Joints {
     let dq = escape_displacement(&d.kin, &d.q, &d.dq, dx, locks);
-    let accel = Joints::from_fn(|i, _| {
-        let (kp, kv, limit) = (s.kp_joint[i], s.kv_joint[i], s.dq_max[i]);
-        let desired = if kv > 0.0 { (kp / kv * dq[i]).clamp(-limit, limit) } else { 0.0 };
-        -kv * (d.dq[i] - desired)
-    });
-    d.a * accel
+    d.a * super::modes::joint_velocity_saturated(&d.dq, &dq, s)
 }

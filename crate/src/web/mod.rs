@@ -208,12 +208,11 @@ impl View {
                     Gesture::Orbit => self.camera.orbit(dx, dy),
                     Gesture::Pan => self.camera.pan(dx, dy, self.css_size().1),
                     Gesture::Drag(drag) => {
-                        if let Some(goal) = drag.update(&self.ray(x, y)) {
-                            let q = goal.orientation.quaternion();
-                            // A goal outside the accepted box is refused; the goal stays where it was.
-                            if lab.set_goal(goal.position, Some([q.w, q.i, q.j, q.k])).is_ok() {
-                                self.goal = *lab.goal();
-                            }
+                        // A goal outside the accepted box is refused; the goal stays where it was.
+                        if let Some(goal) = drag.update(&self.ray(x, y))
+                            && lab.set_goal_pose(goal).is_ok()
+                        {
+                            self.goal = goal;
                         }
                         self.hovered = Some(drag.handle);
                     }
