@@ -40,10 +40,13 @@ test('the drawing buffer follows the canvas size and devicePixelRatio 2', async 
     await page.waitForTimeout(200);
     const size = await page.evaluate(() => {
       const c = document.getElementById('view');
-      return { width: c.width, height: c.height, cssWidth: c.clientWidth, cssHeight: c.clientHeight };
+      return { width: c.width, height: c.height, cssWidth: c.clientWidth, cssHeight: c.clientHeight,
+        scale: window.labView.view.renderScale };
   });
-  assert.equal(size.width, size.cssWidth * 2, `buffer width ${size.width} for CSS ${size.cssWidth} at dpr 2`);
-  assert.equal(size.height, size.cssHeight * 2, `buffer height ${size.height} for CSS ${size.cssHeight} at dpr 2`);
+  // A software rasteriser draws at renderScale (0.75) device pixels per pixel; a GPU at 1.
+  const k = 2 * size.scale;
+  assert.equal(size.width, Math.round(size.cssWidth * k), `buffer width ${size.width} for CSS ${size.cssWidth} at dpr 2 × ${size.scale}`);
+  assert.equal(size.height, Math.round(size.cssHeight * k), `buffer height ${size.height} for CSS ${size.cssHeight} at dpr 2 × ${size.scale}`);
   const png = await screenshot(page, 'page-webgl2-dpr2');
   const box = await page.locator('#view').boundingBox();
   const points = await page.evaluate(() => window.labView.view.linkPoints());
@@ -54,7 +57,14 @@ test('the drawing buffer follows the canvas size and devicePixelRatio 2', async 
   await page.waitForTimeout(300);
   const resized = await page.evaluate(() => document.getElementById('view').width);
   const cssWidth = await page.evaluate(() => document.getElementById('view').clientWidth);
-  assert.equal(resized, cssWidth * 2, `after resize: buffer ${resized} for CSS ${cssWidth}`);
+  assert.equal(resized, Math.round(cssWidth * k), `after resize: buffer ${resized} for CSS ${cssWidth}`);
+  // At render scale 1 the buffer is the full device-pixel size.
+  await page.evaluate(() => window.labView.view.setRenderScale(1));
+  await page.waitForTimeout(300);
+  const full = await page.evaluate(() => document.getElementById('view').width);
+  assert.equal(full, cssWidth * 2, `at render scale 1: buffer ${full} for CSS ${cssWidth}`);
+  const refused = await page.evaluate(() => { try { window.labView.view.setRenderScale(3); return ''; } catch (e) { return e.message; } });
+  assert.match(refused, /scale.*0\.25.*1/, `setRenderScale(3) must be refused naming the range: '${refused}'`);
   assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
   });
 });

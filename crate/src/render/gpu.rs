@@ -20,6 +20,8 @@ pub struct Gpu {
     pub backend: &'static str,
     /// The adapter's name and device type, for diagnostics.
     pub adapter: String,
+    /// Whether the adapter is a software rasteriser.
+    pub software: bool,
 }
 
 impl Gpu {
@@ -58,9 +60,19 @@ impl Gpu {
         let mut config = surface
             .get_default_config(&adapter, width, height)
             .ok_or_else(|| JsValue::from_str("the canvas surface is not supported by the adapter"))?;
-        // The scene's colours are linear. GL's canvas surface is Rgba8UnormSrgb, which encodes them; WebGPU's
-        // is Bgra8Unorm/Rgba8Unorm, and an sRGB view of it was seen not to encode in Chromium, so there the
-        // shader encodes (and so does the clear colour).
+        // The scene's colours are linear, and the shader encodes them to sRGB itself on a non-sRGB surface
+        // (and so is the clear colour). WebGPU's canvas is Bgra8Unorm/Rgba8Unorm, and an sRGB view of it was
+        // seen not to encode in Chromium. On WebGL2 a non-sRGB surface is preferred too: wgpu presents an
+        // sRGB one with an extra full-screen shader pass, a plain one with a blit, which is cheaper (on a
+        // software rasteriser, a third of the frame's main-thread time).
+        if let Some(plain) = surface
+            .get_capabilities(&adapter)
+            .formats
+            .into_iter()
+            .find(|f| !f.is_srgb() && f.components() == 4)
+        {
+            config.format = plain;
+        }
         let view_format = config.format;
         let encode_srgb = !view_format.is_srgb();
         config.alpha_mode = wgpu::CompositeAlphaMode::Auto;
@@ -87,6 +99,7 @@ impl Gpu {
             sample_count,
             backend,
             adapter: adapter_name,
+            software,
         })
     }
 

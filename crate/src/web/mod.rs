@@ -20,6 +20,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 pub mod panel;
+
 use panel::{Command, Panel};
 
 /// Sends Rust panics to the browser console (once).
@@ -33,6 +34,10 @@ fn install_panic_hook() {
 /// The most real time one frame may simulate [s], so that a tab hidden for minutes does not run
 /// thousands of ticks when it returns.
 pub const MAX_FRAME_TIME: f64 = 0.1;
+/// Drawing-buffer pixels per device pixel on a software rasteriser (SwiftShader, llvmpipe). Each pixel
+/// there costs CPU time on the cores the page runs on; at 0.75 the frame's main-thread time (p95) roughly
+/// halved headless, and the browser's upscaling softens the picture only slightly. GPUs draw at 1.
+pub const SOFTWARE_RENDER_SCALE: f64 = 0.75;
 /// Wrist-centre positions kept for the trail.
 const TRAIL_LENGTH: usize = 600;
 /// The trail records a point when the wrist has moved this far [m].
@@ -95,14 +100,21 @@ pub struct View {
     speed: f64,
     /// Simulated over real time, smoothed over frames.
     real_time_factor: f64,
+    /// The canvas's CSS size, read once at the start of each frame, before the panel writes to the DOM:
+    /// reading it after a write forces a synchronous layout, which cost more than the whole frame.
+    size: (f64, f64),
+    /// Drawing-buffer pixels per device pixel (below 1 on a software rasteriser).
+    render_scale: f64,
 }
 
 /// Starts the 3D view on `canvas` (WebGPU when available, WebGL2 otherwise).
 #[wasm_bindgen]
 pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
     install_panic_hook();
-    fit_to_css_size(&canvas);
+    let size = css_size(&canvas);
+    fit_drawing_buffer(&canvas, size, 1.0);
     let gpu = Gpu::new(canvas.clone()).await?;
+    let render_scale = if gpu.software { SOFTWARE_RENDER_SCALE } else { 1.0 };
     let renderer = SceneRenderer::new(&gpu);
     let q = ready_pose();
     Ok(View {
@@ -126,14 +138,22 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         paused: false,
         speed: 1.0,
         real_time_factor: 1.0,
+        size,
+        render_scale,
     })
 }
 
-/// Sizes the drawing buffer to the canvas's CSS size times devicePixelRatio; returns the new size.
-fn fit_to_css_size(canvas: &HtmlCanvasElement) -> (u32, u32) {
-    let dpr = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
-    let width = ((f64::from(canvas.client_width()) * dpr).round() as u32).max(1);
-    let height = ((f64::from(canvas.client_height()) * dpr).round() as u32).max(1);
+/// The canvas's CSS size (at least one pixel each way).
+fn css_size(canvas: &HtmlCanvasElement) -> (f64, f64) {
+    (f64::from(canvas.client_width()).max(1.0), f64::from(canvas.client_height()).max(1.0))
+}
+
+/// Sizes the drawing buffer to the CSS size `(w, h)` times devicePixelRatio times `scale`; returns the new
+/// size.
+fn fit_drawing_buffer(canvas: &HtmlCanvasElement, (w, h): (f64, f64), scale: f64) -> (u32, u32) {
+    let dpr = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()) * scale;
+    let width = ((w * dpr).round() as u32).max(1);
+    let height = ((h * dpr).round() as u32).max(1);
     if canvas.width() != width || canvas.height() != height {
         canvas.set_width(width);
         canvas.set_height(height);
@@ -153,7 +173,7 @@ fn point(object: &Object, key: &str, xy: Option<[f64; 2]>) {
 
 impl View {
     fn css_size(&self) -> (f64, f64) {
-        (f64::from(self.canvas.client_width()).max(1.0), f64::from(self.canvas.client_height()).max(1.0))
+        self.size
     }
 
     fn ray(&self, x: f64, y: f64) -> Ray {
@@ -310,6 +330,23 @@ impl View {
         self.gpu.sample_count
     }
 
+    /// Drawing-buffer pixels per device pixel: 1 on a GPU, `SOFTWARE_RENDER_SCALE` on a software
+    /// rasteriser.
+    #[wasm_bindgen(getter, js_name = renderScale)]
+    pub fn render_scale(&self) -> f64 {
+        self.render_scale
+    }
+
+    /// Sets the drawing-buffer pixels per device pixel (0.25 to 1), e.g. 1 for full-resolution screenshots
+    /// on a software rasteriser.
+    #[wasm_bindgen(js_name = setRenderScale)]
+    pub fn set_render_scale(&mut self, scale: f64) -> Result<(), JsError> {
+        crate::error::check_range("scale", None, scale, 0.25, 1.0)
+            .map_err(|e| crate::api::convert::js_error("View.setRenderScale", &e))?;
+        self.render_scale = scale;
+        Ok(())
+    }
+
     /// A pointer went down at canvas CSS pixel (x, y) with `button` (0 left, 2 right), shift held or not.
     #[wasm_bindgen(js_name = pointerDown)]
     pub fn pointer_down(&mut self, id: i32, x: f64, y: f64, button: i16, shift: bool) {
@@ -389,6 +426,7 @@ impl View {
     /// rate (at most `MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let lab = lab.core_mut();
+        self.size = css_size(&self.canvas);
         // Input is picked against what the lab shows now (a script may have changed it since the last frame).
         self.follow(lab);
         self.apply_inputs(lab);
@@ -443,7 +481,7 @@ impl View {
 
     /// Draws the current scene again without stepping anything. Returns whether a frame was drawn.
     pub fn draw(&mut self) -> bool {
-        let (width, height) = fit_to_css_size(&self.canvas);
+        let (width, height) = fit_drawing_buffer(&self.canvas, self.size, self.render_scale);
         self.gpu.resize(width, height);
         self.renderer.prepare(&self.gpu, &self.scene, &self.camera);
         self.renderer.render(&self.gpu)

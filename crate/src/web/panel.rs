@@ -177,14 +177,22 @@ pub struct Panel {
     /// The joint-goal sliders and their value labels, and the goal they last showed.
     joint_goal: Vec<(HtmlInputElement, Element)>,
     shown_joint_goal: Option<crate::math::Joints>,
-    /// Frames each bar stays red after its joint's demand exceeded the limit (a peak hold, so that a
-    /// one-tick spike is seen).
+    /// Readout refreshes each bar stays red after its joint's demand exceeded the limit (a peak hold, so
+    /// that a one-tick spike is seen).
     red_hold: [u32; 6],
+    /// Each joint's peak torque demand since the readouts were last written, and the frames since then.
+    pending_peak: crate::math::Joints,
+    frames_since_readout: u32,
     paused: bool,
 }
 
-/// How many frames a bar stays red after an exceedance (about a second).
-const RED_HOLD_FRAMES: u32 = 30;
+/// How many readout refreshes a bar stays red after an exceedance (about a second).
+const RED_HOLD_REFRESHES: u32 = 8;
+/// The numeric readouts and the bars are rewritten every this many frames (about 15 times a second),
+/// which is as fast as numbers can be read; the lights and the mode buttons follow every frame. Text
+/// written every frame made the page re-lay-out and re-raster the panel each frame, which on a software
+/// rasteriser was a third of the frame's main-thread time.
+const READOUT_EVERY: u32 = 4;
 
 impl core::fmt::Debug for Panel {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
@@ -224,6 +232,8 @@ impl Panel {
             joint_goal: Vec::new(),
             shown_joint_goal: None,
             red_hold: [0; 6],
+            pending_peak: crate::math::Joints::zeros(),
+            frames_since_readout: READOUT_EVERY,
             paused: false,
         };
         panel.build(&root);
@@ -477,26 +487,41 @@ impl Panel {
         }
     }
 
-    /// Shows the lab's state: the mode buttons, the lock lights and measures, the readouts and the
-    /// torque bars, which show each joint's peak demand over the frame's ticks, red when it exceeds the
-    /// limit with the limit switch off (the handout's basic test failing, visibly).
+    /// Shows the lab's state: every frame the mode buttons and the lock lights (each only when it changed);
+    /// every `READOUT_EVERY` frames the joint-goal sliders, the measures, the readouts and the torque bars.
+    /// The bars show each joint's peak demand over the frames since they were last written, red when it
+    /// exceeds the limit with the limit switch off (the handout's basic test failing, visibly).
     pub fn update(&mut self, lab: &Lab, frame_peak: &crate::math::Joints, real_time_factor: f64) {
-        let s = lab.state();
-        let settings = lab.settings();
-        let locks = [s.singularities.head, s.singularities.elbow, s.singularities.wrist];
-        let shown = &mut self.shown;
-        if shown.0 != Some(s.mode) {
-            for (mode, button) in &self.mode_buttons {
-                button.set_attribute("aria-pressed", if *mode == s.mode { "true" } else { "false" }).ok();
+        let mode = lab.mode();
+        let locks = lab.locks();
+        let locks = [locks.head, locks.elbow, locks.wrist];
+        if self.shown.0 != Some(mode) {
+            for (m, button) in &self.mode_buttons {
+                button.set_attribute("aria-pressed", if *m == mode { "true" } else { "false" }).ok();
             }
-            shown.0 = Some(s.mode);
+            self.shown.0 = Some(mode);
         }
-        if shown.1 != locks {
+        if self.shown.1 != locks {
             for (light, active) in self.lights.iter().zip(locks) {
                 light.set_attribute("data-active", if active { "true" } else { "false" }).ok();
             }
-            shown.1 = locks;
+            self.shown.1 = locks;
         }
+        self.pending_peak =
+            self.pending_peak.zip_map(frame_peak, |p, t| if t.abs() > p.abs() { t } else { p });
+        self.frames_since_readout += 1;
+        if self.frames_since_readout >= READOUT_EVERY {
+            self.frames_since_readout = 0;
+            let peak = std::mem::replace(&mut self.pending_peak, crate::math::Joints::zeros());
+            self.write_readouts(lab, &peak, real_time_factor);
+        }
+    }
+
+    /// Writes the slower-changing part of the panel now (also used right after a command, so that a
+    /// change made in the panel shows at once).
+    fn write_readouts(&mut self, lab: &Lab, peak: &crate::math::Joints, real_time_factor: f64) {
+        let s = lab.state();
+        let settings = lab.settings();
         if self.shown_joint_goal != Some(s.joint_goal) {
             for (i, (input, value)) in self.joint_goal.iter().enumerate() {
                 input.set_value(&s.joint_goal[i].to_string());
@@ -536,14 +561,17 @@ impl Panel {
             if s.diverged { format!("\n{}", s.message) } else { String::new() }
         )));
         for (i, (bar, value)) in self.bars.iter().enumerate() {
-            let ratio = frame_peak[i].abs() / settings.torque_limits[i];
-            let style = bar.style();
-            style.set_property("width", &format!("{:.1}%", (ratio * 100.0).min(100.0))).ok();
+            let ratio = peak[i].abs() / settings.torque_limits[i];
+            // A transform, not a width: it changes no layout.
+            bar.style().set_property("transform", &format!("scaleX({:.3})", ratio.min(1.0))).ok();
             let hold = &mut self.red_hold[i];
-            *hold =
-                if ratio > 1.0 && !settings.torque_limit { RED_HOLD_FRAMES } else { hold.saturating_sub(1) };
+            *hold = if ratio > 1.0 && !settings.torque_limit {
+                RED_HOLD_REFRESHES
+            } else {
+                hold.saturating_sub(1)
+            };
             bar.set_attribute("data-over", if *hold > 0 { "true" } else { "false" }).ok();
-            value.set_text_content(Some(&format!("{:+.1} N·m", frame_peak[i])));
+            value.set_text_content(Some(&format!("{:+.1} N·m", peak[i])));
         }
     }
 
