@@ -1,6 +1,6 @@
 //! PUMA Lab: a PUMA 560 operational-space control and singularity lab.
 //!
-//! The pure core (`math`, `model`, `control`, `sim`, `lab`, `scene`, `camera`) knows nothing of the browser; `api` (the JavaScript surface),
+//! The pure core (`math`, `model`, `control`, `sim`, `lab`, `plots`, `scene`, `camera`) knows nothing of the browser; `api` (the JavaScript surface),
 //! `render` (wgpu) and `web` (the page) are the edges and depend on it, never the other way round.
 
 pub mod api;
@@ -11,6 +11,7 @@ pub mod gizmo;
 pub mod lab;
 pub mod math;
 pub mod model;
+pub mod plots;
 pub mod presets;
 pub mod scene;
 pub mod settings;

@@ -78,6 +78,13 @@ export async function screenshot(page, name) {
   return PNG.sync.read(bytes);
 }
 
+/** Takes a screenshot of the element `selector`, saves it under tests/artifacts/NAME.png, and decodes it. */
+export async function elementShot(page, selector, name) {
+  const bytes = await page.locator(selector).screenshot();
+  fs.writeFileSync(path.join(artifacts, `${name}.png`), bytes);
+  return PNG.sync.read(bytes);
+}
+
 /** The pixel [r, g, b] at (x, y) of a decoded PNG. */
 export function pixel(png, x, y) {
   const i = (png.width * Math.round(y) + Math.round(x)) * 4;

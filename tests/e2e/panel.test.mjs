@@ -3,7 +3,7 @@
 // basic test fails, and the scenario buttons.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, screenshot } from './harness.mjs';
+import { labSuite, withLab, screenshot, elementShot, pixel } from './harness.mjs';
 
 const suite = labSuite();
 const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -130,6 +130,43 @@ test('the joint-goal sliders set the joint goal, and jgoto follows it', async ()
     await page.evaluate(() => window.lab.setJointGoal([0.2, -1.2, 1.1, 0.3, 0.4, 0.5]));
     await frames(page);
     assert.equal(await page.inputValue('[data-joint-goal="5"]'), '0.5');
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
+
+test('the live plots record a singular preset: σmin rises from 0 as the wrist lock goes off, the goal is reached', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await page.evaluate(() => window.lab.loadPreset('ready-all-three'));
+    await page.waitForFunction(() => window.lab.state().time > 3.5, null, { timeout: 60_000 });
+    const h = await page.evaluate(() => window.labView.view.plotHistory());
+    const n = h.time.length;
+    assert.ok(n > 20, `only ${n} samples`);
+    assert.ok(h.time[0] < 0.5 && h.time[n - 1] - h.time[0] <= 10, `times ${h.time[0]} … ${h.time[n - 1]}`);
+    assert.ok(h.time.every((t, i) => i === 0 || t > h.time[i - 1]), 'sample times increase');
+    assert.equal(h.torqueRatio.length, 6 * n);
+    // At the start the arm is at the ready pose: in all three locks, J singular.
+    assert.equal(h.locks.wrist[0], true);
+    assert.ok(h.sigmaMin[0] < 0.01, `σmin at the start ${h.sigmaMin[0]}`);
+    assert.ok(h.positionError[0] > 0.1, `distance at the start ${h.positionError[0]} m`);
+    // By the end it has escaped and arrived.
+    assert.equal(h.locks.wrist[n - 1], false);
+    assert.ok(h.sigmaMin[n - 1] > 0.02, `σmin at the end ${h.sigmaMin[n - 1]}`);
+    assert.ok(h.positionError[n - 1] < 0.01 && h.orientationError[n - 1] < 0.02,
+      `distance at the end ${h.positionError[n - 1]} m, ${h.orientationError[n - 1]} rad`);
+    // What a person sees: the σ line (light grey) and the wrist lock's cyan shading in the bottom pane.
+    await frames(page);
+    const png = await elementShot(page, '#plots', 'plots-ready-all-three');
+    let line = 0;
+    let shade = 0;
+    for (let y = Math.floor((png.height * 2) / 3); y < png.height; y++) {
+      for (let x = 0; x < png.width; x++) {
+        const [r, g, b] = pixel(png, x, y);
+        if (r > 170 && g > 170 && b > 170) line++;
+        if (b > r + 30 && g > r + 25 && b < 140) shade++;
+      }
+    }
+    assert.ok(line > 40, `σ line pixels: ${line}`);
+    assert.ok(shade > 40, `wrist-lock shading pixels: ${shade}`);
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });

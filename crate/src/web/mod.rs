@@ -11,6 +11,7 @@ use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
 use crate::model::workspace::reachable;
+use crate::plots::is_joint_mode;
 use crate::render::gpu::Gpu;
 use crate::render::scene_renderer::SceneRenderer;
 use crate::scene::{ArmSolids, GizmoView, Overlays, Scene};
@@ -20,6 +21,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 pub mod panel;
+pub mod plots;
 
 use panel::{Command, Panel};
 
@@ -159,11 +161,6 @@ fn fit_drawing_buffer(canvas: &HtmlCanvasElement, (w, h): (f64, f64), scale: f64
         canvas.set_height(height);
     }
     (width, height)
-}
-
-/// The joint-space modes, which show a ghost of the joint goal instead of the gizmo.
-fn is_joint_mode(mode: Mode) -> bool {
-    matches!(mode, Mode::NjHold | Mode::JHold | Mode::NjGoto | Mode::JGoto)
 }
 
 fn point(object: &Object, key: &str, xy: Option<[f64; 2]>) {
@@ -413,6 +410,34 @@ impl View {
             .collect()
     }
 
+    /// The live plots' data over the last 10 s, as arrays per quantity: `{ time, torqueRatio (6 per
+    /// sample, flat), positionError, orientationError, sigmaMin, locks: { head, elbow, wrist } }` (empty
+    /// when the page has no panel); for tests and tools.
+    #[wasm_bindgen(js_name = plotHistory)]
+    pub fn plot_history(&self) -> Object {
+        use crate::api::convert::{numbers, set};
+        let out = Object::new();
+        let empty = crate::plots::History::default();
+        let history = self.panel.as_ref().and_then(Panel::history).unwrap_or(&empty);
+        let column = |f: &dyn Fn(&crate::plots::Sample) -> f64| {
+            let values: Vec<f64> = history.samples().map(f).collect();
+            numbers(values.iter())
+        };
+        set(&out, "time", &column(&|s| s.time));
+        let ratios: Vec<f64> = history.samples().flat_map(|s| s.torque_ratio).collect();
+        set(&out, "torqueRatio", &numbers(ratios.iter()));
+        set(&out, "positionError", &column(&|s| s.position_error));
+        set(&out, "orientationError", &column(&|s| s.orientation_error));
+        set(&out, "sigmaMin", &column(&|s| s.sigma_min));
+        let locks = Object::new();
+        for (k, name) in ["head", "elbow", "wrist"].into_iter().enumerate() {
+            let on: js_sys::Array = history.samples().map(|s| JsValue::from_bool(s.locks[k])).collect();
+            set(&locks, name, &on);
+        }
+        set(&out, "locks", &locks);
+        out
+    }
+
     /// Where a base-frame point lands on the canvas, in CSS pixels `[x, y]` (for tests and tools).
     pub fn project(&self, p: JsValue) -> Result<js_sys::Array, JsError> {
         let p = crate::api::convert::read_array::<3>("p", &p)
@@ -427,6 +452,9 @@ impl View {
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let lab = lab.core_mut();
         self.size = css_size(&self.canvas);
+        if let Some(panel) = self.panel.as_mut() {
+            panel.measure();
+        }
         // Input is picked against what the lab shows now (a script may have changed it since the last frame).
         self.follow(lab);
         self.apply_inputs(lab);

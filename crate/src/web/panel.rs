@@ -168,6 +168,8 @@ pub struct Panel {
     listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
     readout: Element,
     bars: Vec<(HtmlElement, Element)>,
+    /// Each joint's q and q̇ cells.
+    joint_readouts: Vec<(Element, Element)>,
     /// The mode buttons, the three lock lights and the measures line, kept so that a frame touches the DOM
     /// only where something changed.
     mode_buttons: Vec<(Mode, Element)>,
@@ -183,6 +185,8 @@ pub struct Panel {
     /// Each joint's peak torque demand since the readouts were last written, and the frames since then.
     pending_peak: crate::math::Joints,
     frames_since_readout: u32,
+    /// The live plots, when the page can draw 2D canvases.
+    plots: Option<super::plots::Plots>,
     paused: bool,
 }
 
@@ -225,6 +229,7 @@ impl Panel {
             listeners: Vec::new(),
             readout: element(document, "div", "readout", ""),
             bars: Vec::new(),
+            joint_readouts: Vec::new(),
             mode_buttons: Vec::new(),
             lights: Vec::new(),
             measures: None,
@@ -234,6 +239,7 @@ impl Panel {
             red_hold: [0; 6],
             pending_peak: crate::math::Joints::zeros(),
             frames_since_readout: READOUT_EVERY,
+            plots: None,
             paused: false,
         };
         panel.build(&root);
@@ -321,22 +327,38 @@ impl Panel {
         append(&sing, &measures);
         self.measures = Some(measures);
 
-        // Readouts.
+        // Readouts: a line of time and pose, then one row per joint with q, q̇ and the torque bar.
         let state = self.section(root, "State");
         append(&state, &self.readout);
+        let header = element(&d, "div", "bar-row header", "");
+        for text in ["", "q [°]", "q̇ [°/s]", "|τ| / limit", "τ [N·m]"] {
+            append(&header, &element(&d, "span", "", text));
+        }
+        append(&state, &header);
         for i in 0..6 {
             let row = element(&d, "div", "bar-row", "");
-            append(&row, &element(&d, "span", "bar-label", &format!("τ{}", i + 1)));
+            append(&row, &element(&d, "span", "bar-label", &format!("{}", i + 1)));
+            let q = element(&d, "span", "num", "");
+            let dq = element(&d, "span", "num", "");
+            append(&row, &q);
+            append(&row, &dq);
             let track = element(&d, "div", "bar-track", "");
             let bar: HtmlElement = element(&d, "div", "bar", "").dyn_into().expect("div");
             bar.set_attribute("data-torque-bar", &(i + 1).to_string()).ok();
+            bar.set_attribute("role", "meter").ok();
+            bar.set_attribute("aria-label", &format!("joint {} torque demand over its limit", i + 1)).ok();
             append(&track, &bar);
             append(&row, &track);
-            let value = element(&d, "span", "bar-value", "");
+            let value = element(&d, "span", "bar-value num", "");
             append(&row, &value);
             append(&state, &row);
             self.bars.push((bar, value));
+            self.joint_readouts.push((q, dq));
         }
+
+        // Live plots.
+        let plots = self.section(root, "Plots (last 10 s)");
+        self.plots = super::plots::Plots::new(&d, &plots);
 
         // Joint goal (the joint-space modes' goal), one slider per joint over its range.
         let goal = self.section(root, "Joint goal");
@@ -509,6 +531,13 @@ impl Panel {
         }
         self.pending_peak =
             self.pending_peak.zip_map(frame_peak, |p, t| if t.abs() > p.abs() { t } else { p });
+        if let Some(plots) = self.plots.as_mut() {
+            plots.push(crate::plots::Sample::of(lab, frame_peak));
+            // Halfway between two readout refreshes, to spread the DOM and canvas work over frames.
+            if self.frames_since_readout == READOUT_EVERY / 2 {
+                plots.draw();
+            }
+        }
         self.frames_since_readout += 1;
         if self.frames_since_readout >= READOUT_EVERY {
             self.frames_since_readout = 0;
@@ -543,23 +572,27 @@ impl Panel {
                 b.wrist
             )));
         }
-        let deg = |v: &crate::math::Joints| {
-            v.iter().map(|x| format!("{:7.1}", x.to_degrees())).collect::<Vec<_>>().join(" ")
-        };
         let p = s.pose.position;
+        let o = s.pose.orientation;
         self.readout.set_text_content(Some(&format!(
-            "t {:.3} s   ×{:.2} real time{}\nq  [°]   {}\nq̇ [°/s] {}\nwrist [m] ({:.4}, {:.4}, {:.4})\npeak torque ratio {:.2}{}",
+            "t {:.3} s   ×{:.2} real time{}\nwrist [m]  ({:+.4}, {:+.4}, {:+.4})\nR06 [w x y z] ({:+.3}, {:+.3}, {:+.3}, {:+.3})\npeak torque ratio since reset {:.2}{}",
             s.time,
             real_time_factor,
             if self.paused { "   (paused)" } else { "" },
-            deg(&s.q),
-            deg(&s.dq),
             p.x,
             p.y,
             p.z,
+            o.w,
+            o.i,
+            o.j,
+            o.k,
             s.torque_ratio_peak,
             if s.diverged { format!("\n{}", s.message) } else { String::new() }
         )));
+        for (i, (q, dq)) in self.joint_readouts.iter().enumerate() {
+            q.set_text_content(Some(&format!("{:.1}", s.q[i].to_degrees())));
+            dq.set_text_content(Some(&format!("{:.1}", s.dq[i].to_degrees())));
+        }
         for (i, (bar, value)) in self.bars.iter().enumerate() {
             let ratio = peak[i].abs() / settings.torque_limits[i];
             // A transform, not a width: it changes no layout.
@@ -571,8 +604,20 @@ impl Panel {
                 hold.saturating_sub(1)
             };
             bar.set_attribute("data-over", if *hold > 0 { "true" } else { "false" }).ok();
-            value.set_text_content(Some(&format!("{:+.1} N·m", peak[i])));
+            value.set_text_content(Some(&format!("{:+.1}", peak[i])));
         }
+    }
+
+    /// Reads the sizes the panel needs (call at the start of a frame, before any DOM write).
+    pub fn measure(&mut self) {
+        if let Some(plots) = self.plots.as_mut() {
+            plots.measure();
+        }
+    }
+
+    /// The plots' history, when there are plots.
+    pub fn history(&self) -> Option<&crate::plots::History> {
+        self.plots.as_ref().map(super::plots::Plots::history)
     }
 
     /// Records whether the simulation is paused (for the readout).
