@@ -54,6 +54,7 @@ async function boot() {
   canvas.addEventListener('wheel', (e) => { e.preventDefault(); view.wheel(e.deltaY); }, { passive: false });
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   document.getElementById('reset-view').addEventListener('click', () => view.resetView());
+  document.getElementById('notice-close').addEventListener('click', () => { document.getElementById('notice').hidden = true; });
   status.textContent = `Rendering with ${view.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
   let last = performance.now();
   let first = true;

@@ -61,6 +61,8 @@ pub struct Lab {
     torque_ratio_peak: f64,
     diverged: bool,
     message: String,
+    /// The preset the lab was last loaded from, until the next reset.
+    preset: Option<&'static str>,
 }
 
 /// Checks that a joint vector lies within the limits (for `reset`).
@@ -92,6 +94,7 @@ impl Lab {
             torque_ratio_peak: 0.0,
             diverged: false,
             message: String::new(),
+            preset: None,
         };
         lab.reset(None)?;
         Ok(lab)
@@ -126,6 +129,7 @@ impl Lab {
         self.torque_ratio_peak = 0.0;
         self.diverged = false;
         self.message.clear();
+        self.preset = None;
         self.start_mode();
         Ok(())
     }
@@ -308,7 +312,14 @@ impl Lab {
         };
         self.reset(Some(preset.q0))?;
         self.set_mode(Mode::Goto);
-        self.set_goal_pose(preset.goal)
+        self.set_goal_pose(preset.goal)?;
+        self.preset = Some(preset.name);
+        Ok(())
+    }
+
+    /// The preset the lab was last loaded from (`None` after a reset).
+    pub fn preset(&self) -> Option<&'static str> {
+        self.preset
     }
 
     /// The controller's command at the last tick (before clamping) [N·m].

@@ -15,6 +15,7 @@ pub mod plots;
 pub mod presets;
 pub mod scene;
 pub mod settings;
+pub mod share;
 pub mod sim;
 
 #[cfg(target_arch = "wasm32")]

@@ -149,3 +149,120 @@ impl Settings {
         Ok(())
     }
 }
+
+/// How a `Field` reads and writes its part of `Settings`.
+#[derive(Clone, Copy, Debug)]
+pub enum Access {
+    /// One number.
+    Number(fn(&Settings) -> f64, fn(&mut Settings) -> &mut f64),
+    /// Six numbers, one per joint (or per operational-space axis: x, y, z, then rotation about x, y, z).
+    Six(fn(&Settings) -> &Vector6<f64>, fn(&mut Settings) -> &mut Vector6<f64>),
+    /// A switch.
+    Flag(fn(&Settings) -> bool, fn(&mut Settings) -> &mut bool),
+}
+
+/// One setting as the panel and shared links name it: the JS API's name (nested fields joined by a dot),
+/// a label, the unit and the allowed range (unused for flags).
+#[derive(Clone, Copy)]
+pub struct Field {
+    pub name: &'static str,
+    pub label: &'static str,
+    pub unit: &'static str,
+    pub range: (f64, f64),
+    pub access: Access,
+}
+
+impl core::fmt::Debug for Field {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name)
+    }
+}
+
+const fn number(
+    name: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    range: (f64, f64),
+    get: fn(&Settings) -> f64,
+    set: fn(&mut Settings) -> &mut f64,
+) -> Field {
+    Field { name, label, unit, range, access: Access::Number(get, set) }
+}
+
+const fn six(
+    name: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    range: (f64, f64),
+    get: fn(&Settings) -> &Vector6<f64>,
+    set: fn(&mut Settings) -> &mut Vector6<f64>,
+) -> Field {
+    Field { name, label, unit, range, access: Access::Six(get, set) }
+}
+
+const fn flag(
+    name: &'static str,
+    label: &'static str,
+    get: fn(&Settings) -> bool,
+    set: fn(&mut Settings) -> &mut bool,
+) -> Field {
+    Field { name, label, unit: "", range: (0.0, 1.0), access: Access::Flag(get, set) }
+}
+
+/// Every setting, in the panel's order.
+pub const FIELDS: [Field; 16] = [
+    flag("torqueLimit", "Torque limit", |s| s.torque_limit, |s| &mut s.torque_limit),
+    flag(
+        "singularityHandling",
+        "Singularity handling",
+        |s| s.singularity_handling,
+        |s| &mut s.singularity_handling,
+    ),
+    flag("singularityBlend", "Blend at lock switches", |s| s.singularity_blend, |s| &mut s.singularity_blend),
+    flag("rotorInertia", "Rotor inertia", |s| s.rotor_inertia, |s| &mut s.rotor_inertia),
+    number("servoRate", "Servo rate", "Hz", range::SERVO_RATE, |s| s.servo_rate, |s| &mut s.servo_rate),
+    six("kpJoint", "kp joint", "1/s²", range::KP, |s| &s.kp_joint, |s| &mut s.kp_joint),
+    six("kvJoint", "kv joint", "1/s", range::KV, |s| &s.kv_joint, |s| &mut s.kv_joint),
+    six("kpOp", "kp op", "1/s²", range::KP, |s| &s.kp_op, |s| &mut s.kp_op),
+    six("kvOp", "kv op", "1/s", range::KV, |s| &s.kv_op, |s| &mut s.kv_op),
+    six("dqMax", "dq max", "rad/s", range::DQ_MAX, |s| &s.dq_max, |s| &mut s.dq_max),
+    number("vMax", "v max", "m/s", range::V_MAX, |s| s.v_max, |s| &mut s.v_max),
+    number("wMax", "ω max", "rad/s", range::W_MAX, |s| s.w_max, |s| &mut s.w_max),
+    six(
+        "torqueLimits",
+        "τ limits",
+        "N·m",
+        range::TORQUE_LIMITS,
+        |s| &s.torque_limits,
+        |s| &mut s.torque_limits,
+    ),
+    number(
+        "singularityBound.head",
+        "head bound",
+        "m",
+        range::LINEAR_BOUND,
+        |s| s.singularity_bound.head,
+        |s| &mut s.singularity_bound.head,
+    ),
+    number(
+        "singularityBound.elbow",
+        "elbow bound",
+        "m",
+        range::LINEAR_BOUND,
+        |s| s.singularity_bound.elbow,
+        |s| &mut s.singularity_bound.elbow,
+    ),
+    number(
+        "singularityBound.wrist",
+        "wrist bound",
+        "|s5|",
+        range::WRIST_BOUND,
+        |s| s.singularity_bound.wrist,
+        |s| &mut s.singularity_bound.wrist,
+    ),
+];
+
+/// The field called `name`, if any.
+pub fn field(name: &str) -> Option<&'static Field> {
+    FIELDS.iter().find(|f| f.name == name)
+}

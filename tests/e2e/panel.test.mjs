@@ -128,8 +128,8 @@ test('the joint-goal sliders set the joint goal, and jgoto follows it', async ()
     assert.ok(Math.abs(q1 - 0.5) < 1e-3, `jgoto took joint 1 to ${q1}`);
     // The sliders show a goal set from script too.
     await page.evaluate(() => window.lab.setJointGoal([0.2, -1.2, 1.1, 0.3, 0.4, 0.5]));
-    await frames(page);
-    assert.equal(await page.inputValue('[data-joint-goal="5"]'), '0.5');
+    // (The readouts refresh every few frames.)
+    await page.waitForFunction(() => document.querySelector('[data-joint-goal="5"]').value === '0.5', null, { timeout: 5000 });
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
@@ -167,6 +167,54 @@ test('the live plots record a singular preset: σmin rises from 0 as the wrist l
     }
     assert.ok(line > 40, `σ line pixels: ${line}`);
     assert.ok(shade > 40, `wrist-lock shading pixels: ${shade}`);
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});
+
+test('every setting control round-trips to lab.settings(), the per-joint entries included', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    // Open the per-joint entries so that every control can be used as a person would.
+    await page.evaluate(() => document.querySelectorAll('details.per-joint').forEach((d) => { d.open = true; }));
+    const controls = await page.evaluate(() => [...document.querySelectorAll('#panel [data-setting]')].map((e) => ({
+      name: e.dataset.setting, type: e.type, min: Number(e.min), max: Number(e.max) })));
+    const read = (settings, name) => {
+      const [head, tail] = name.split('.');
+      const v = settings[head];
+      if (tail === undefined) return v;
+      return /^\d$/.test(tail) ? v[Number(tail) - 1] : v[tail];
+    };
+    const names = controls.map((c) => c.name);
+    for (const field of ['servoRate', 'kpJoint', 'kvJoint', 'kpOp', 'kvOp', 'dqMax', 'vMax', 'wMax', 'torqueLimit',
+      'torqueLimits', 'singularityHandling', 'singularityBlend', 'singularityBound.head', 'singularityBound.elbow',
+      'singularityBound.wrist', 'rotorInertia', 'kpJoint.1', 'torqueLimits.6', 'kpOp.6']) {
+      assert.ok(names.includes(field), `no control for ${field}`);
+    }
+    for (const [k, c] of controls.entries()) {
+      const selector = `[data-setting="${c.name}"]`;
+      const before = await page.evaluate(() => window.lab.settings());
+      if (c.type === 'checkbox') {
+        await page.click(selector);
+        await frames(page);
+        const after = await page.evaluate(() => window.lab.settings());
+        assert.equal(read(after, c.name), !read(before, c.name), `${c.name} toggled`);
+        continue;
+      }
+      const value = Number((c.min + (0.2 + 0.05 * (k % 7)) * (c.max - c.min)).toPrecision(3));
+      await page.fill(selector, String(value));
+      await page.press(selector, 'Enter');
+      await frames(page);
+      const after = await page.evaluate(() => window.lab.settings());
+      const got = read(after, c.name);
+      if (Array.isArray(got)) assert.deepEqual(got, Array(6).fill(value), `${c.name} sets all six`);
+      else assert.equal(got, value, `${c.name} = ${value}`);
+      // A per-joint entry changes that entry only; the all-six field then shows it differs.
+      const joint = c.name.match(/^(\w+)\.(\d)$/);
+      if (joint && Array.isArray(before[joint[1]])) {
+        const expected = [...before[joint[1]]];
+        expected[Number(joint[2]) - 1] = value;
+        assert.deepEqual(after[joint[1]], expected, `${c.name} changes only its entry`);
+      }
+    }
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });

@@ -16,7 +16,10 @@ use crate::render::gpu::Gpu;
 use crate::render::scene_renderer::SceneRenderer;
 use crate::scene::{ArmSolids, GizmoView, Overlays, Scene};
 use js_sys::Object;
+use std::cell::Cell;
 use std::collections::VecDeque;
+use std::rc::Rc;
+use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -107,6 +110,13 @@ pub struct View {
     size: (f64, f64),
     /// Drawing-buffer pixels per device pixel (below 1 on a software rasteriser).
     render_scale: f64,
+    /// The shareable link's hash as last written (or restored), without `#`; `None` until the first frame
+    /// has restored the page's own hash.
+    hash: Option<String>,
+    /// Set by the window's `hashchange` listener (the user edited the link).
+    hash_changed: Rc<Cell<bool>>,
+    _hash_listener: Option<Closure<dyn FnMut()>>,
+    frames: u64,
 }
 
 /// Starts the 3D view on `canvas` (WebGPU when available, WebGL2 otherwise).
@@ -117,6 +127,13 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
     fit_drawing_buffer(&canvas, size, 1.0);
     let gpu = Gpu::new(canvas.clone()).await?;
     let render_scale = if gpu.software { SOFTWARE_RENDER_SCALE } else { 1.0 };
+    let hash_changed = Rc::new(Cell::new(false));
+    let hash_listener = web_sys::window().map(|window| {
+        let flag = Rc::clone(&hash_changed);
+        let listener = Closure::<dyn FnMut()>::new(move || flag.set(true));
+        window.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref()).ok();
+        listener
+    });
     let renderer = SceneRenderer::new(&gpu);
     let q = ready_pose();
     Ok(View {
@@ -142,6 +159,10 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         real_time_factor: 1.0,
         size,
         render_scale,
+        hash: None,
+        hash_changed,
+        _hash_listener: hash_listener,
+        frames: 0,
     })
 }
 
@@ -261,8 +282,8 @@ impl View {
         for command in panel.take_commands() {
             match command {
                 Command::Mode(mode) => lab.set_mode(mode),
-                Command::Number(name, text) => panel.apply_number(lab, name, &text),
-                Command::Flag(name, value) => panel.apply_flag(lab, name, value),
+                Command::Number(field, index, text) => panel.apply_number(lab, field, index, &text),
+                Command::Flag(field, value) => panel.apply_flag(lab, field, value),
                 Command::JointGoal(i, value) => {
                     let mut goal = *lab.joint_goal();
                     goal[i] = value;
@@ -282,6 +303,37 @@ impl View {
                     let _ = lab.step(1);
                 }
                 Command::Speed(speed) => self.speed = speed,
+            }
+        }
+    }
+
+    /// Keeps the page's link and the lab in step: on the first frame (and after the user edits the link)
+    /// the hash is applied to the lab, with a notice naming whatever in it was not used; every few frames
+    /// the lab's state is written back to the hash (replacing the history entry, so Back still leaves).
+    fn sync_link(&mut self, lab: &mut crate::lab::Lab) {
+        let Some(window) = web_sys::window() else { return };
+        let location_hash = window.location().hash().unwrap_or_default();
+        let edited = self.hash_changed.replace(false)
+            && self.hash.as_deref().is_none_or(|h| location_hash.trim_start_matches('#') != h);
+        if self.hash.is_none() || edited {
+            let text = location_hash.trim_start_matches('#');
+            if !text.is_empty() {
+                let (shared, problems) = crate::share::decode(text);
+                crate::share::apply(lab, &shared);
+                if let Some(panel) = self.panel.as_mut() {
+                    panel.notice(&problems);
+                }
+            }
+            self.hash = Some(text.to_owned());
+        }
+        self.frames += 1;
+        if self.frames.is_multiple_of(4) {
+            let hash = crate::share::encode(lab);
+            if self.hash.as_deref() != Some(hash.as_str()) {
+                if let Ok(history) = window.history() {
+                    history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{hash}"))).ok();
+                }
+                self.hash = Some(hash);
             }
         }
     }
@@ -455,6 +507,7 @@ impl View {
         if let Some(panel) = self.panel.as_mut() {
             panel.measure();
         }
+        self.sync_link(lab);
         // Input is picked against what the lab shows now (a script may have changed it since the last frame).
         self.follow(lab);
         self.apply_inputs(lab);

@@ -6,7 +6,7 @@ use crate::control::modes::Mode;
 use crate::lab::Lab;
 use crate::model::puma560::{Q_MAX, Q_MIN};
 use crate::model::singularity::SingularityFunctions;
-use crate::settings::{Settings, range};
+use crate::settings::{Access, FIELDS, Field, Settings};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
@@ -14,13 +14,13 @@ use wasm_bindgen::prelude::*;
 use web_sys::{Document, Element, HtmlElement, HtmlInputElement};
 
 /// What a panel control asks for.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub enum Command {
     Mode(Mode),
-    /// A numeric setting, as typed.
-    Number(&'static str, String),
+    /// A numeric setting (one joint's entry of a six-vector, or all of it), as typed.
+    Number(&'static Field, Option<usize>, String),
     /// A boolean setting.
-    Flag(&'static str, bool),
+    Flag(&'static Field, bool),
     Preset(&'static str),
     /// One joint of the joint goal [rad].
     JointGoal(usize, f64),
@@ -30,136 +30,9 @@ pub enum Command {
     Speed(f64),
 }
 
-/// One numeric setting: its API name, label, unit, range and how it reads and writes `Settings`.
-struct NumberSetting {
-    name: &'static str,
-    label: &'static str,
-    unit: &'static str,
-    range: (f64, f64),
-    get: fn(&Settings) -> f64,
-    set: fn(&mut Settings, f64),
-}
-
-const NUMBERS: [NumberSetting; 13] = [
-    NumberSetting {
-        name: "servoRate",
-        label: "Servo rate",
-        unit: "Hz",
-        range: range::SERVO_RATE,
-        get: |s| s.servo_rate,
-        set: |s, x| s.servo_rate = x,
-    },
-    NumberSetting {
-        name: "kpJoint",
-        label: "kp joint",
-        unit: "1/s²",
-        range: range::KP,
-        get: |s| s.kp_joint[0],
-        set: |s, x| s.kp_joint.fill(x),
-    },
-    NumberSetting {
-        name: "kvJoint",
-        label: "kv joint",
-        unit: "1/s",
-        range: range::KV,
-        get: |s| s.kv_joint[0],
-        set: |s, x| s.kv_joint.fill(x),
-    },
-    NumberSetting {
-        name: "kpOp",
-        label: "kp op",
-        unit: "1/s²",
-        range: range::KP,
-        get: |s| s.kp_op[0],
-        set: |s, x| s.kp_op.fill(x),
-    },
-    NumberSetting {
-        name: "kvOp",
-        label: "kv op",
-        unit: "1/s",
-        range: range::KV,
-        get: |s| s.kv_op[0],
-        set: |s, x| s.kv_op.fill(x),
-    },
-    NumberSetting {
-        name: "dqMax",
-        label: "dq max",
-        unit: "rad/s",
-        range: range::DQ_MAX,
-        get: |s| s.dq_max[0],
-        set: |s, x| s.dq_max.fill(x),
-    },
-    NumberSetting {
-        name: "vMax",
-        label: "v max",
-        unit: "m/s",
-        range: range::V_MAX,
-        get: |s| s.v_max,
-        set: |s, x| s.v_max = x,
-    },
-    NumberSetting {
-        name: "wMax",
-        label: "ω max",
-        unit: "rad/s",
-        range: range::W_MAX,
-        get: |s| s.w_max,
-        set: |s, x| s.w_max = x,
-    },
-    NumberSetting {
-        name: "singularityBound.head",
-        label: "head bound",
-        unit: "m",
-        range: range::LINEAR_BOUND,
-        get: |s| s.singularity_bound.head,
-        set: |s, x| s.singularity_bound.head = x,
-    },
-    NumberSetting {
-        name: "singularityBound.elbow",
-        label: "elbow bound",
-        unit: "m",
-        range: range::LINEAR_BOUND,
-        get: |s| s.singularity_bound.elbow,
-        set: |s, x| s.singularity_bound.elbow = x,
-    },
-    NumberSetting {
-        name: "singularityBound.wrist",
-        label: "wrist bound",
-        unit: "|s5|",
-        range: range::WRIST_BOUND,
-        get: |s| s.singularity_bound.wrist,
-        set: |s, x| s.singularity_bound.wrist = x,
-    },
-    NumberSetting {
-        name: "torqueLimits.2",
-        label: "τ limit joint 2",
-        unit: "N·m",
-        range: range::TORQUE_LIMITS,
-        get: |s| s.torque_limits[1],
-        set: |s, x| s.torque_limits[1] = x,
-    },
-    NumberSetting {
-        name: "torqueLimits.5",
-        label: "τ limit joint 5",
-        unit: "N·m",
-        range: range::TORQUE_LIMITS,
-        get: |s| s.torque_limits[4],
-        set: |s, x| s.torque_limits[4] = x,
-    },
-];
-
-/// The boolean settings: API name, label, read, write.
-type FlagSetting = (&'static str, &'static str, fn(&Settings) -> bool, fn(&mut Settings, bool));
-const FLAGS: [FlagSetting; 4] = [
-    ("torqueLimit", "Torque limit", |s| s.torque_limit, |s, x| s.torque_limit = x),
-    (
-        "singularityHandling",
-        "Singularity handling",
-        |s| s.singularity_handling,
-        |s, x| s.singularity_handling = x,
-    ),
-    ("singularityBlend", "Blend at lock switches", |s| s.singularity_blend, |s, x| s.singularity_blend = x),
-    ("rotorInertia", "Rotor inertia", |s| s.rotor_inertia, |s, x| s.rotor_inertia = x),
-];
+/// How the per-entry fields of a six-vector setting are named: per joint, or per operational-space axis.
+const JOINTS: (&str, [&str; 6]) = ("joint", ["1", "2", "3", "4", "5", "6"]);
+const OP_AXES: (&str, [&str; 6]) = ("axis", ["x", "y", "z", "rx", "ry", "rz"]);
 
 /// The panel: its elements and the listeners that keep them alive.
 pub struct Panel {
@@ -168,6 +41,8 @@ pub struct Panel {
     listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
     readout: Element,
     bars: Vec<(HtmlElement, Element)>,
+    /// The settings the controls last showed.
+    shown_settings: Option<Settings>,
     /// Each joint's q and q̇ cells.
     joint_readouts: Vec<(Element, Element)>,
     /// The mode buttons, the three lock lights and the measures line, kept so that a frame touches the DOM
@@ -230,6 +105,7 @@ impl Panel {
             readout: element(document, "div", "readout", ""),
             bars: Vec::new(),
             joint_readouts: Vec::new(),
+            shown_settings: None,
             mode_buttons: Vec::new(),
             lights: Vec::new(),
             measures: None,
@@ -399,40 +275,79 @@ impl Panel {
         }
         append(&presets, &grid);
 
-        // Settings.
+        // Settings, from the settings table: a checkbox per switch, a number field per number, and for a
+        // six-vector one field that sets all six plus, folded away, one per joint (or axis).
         let settings = self.section(root, "Settings");
         let defaults = Settings::default();
-        for (name, label, get, _) in FLAGS {
-            let wrapper = element(&d, "label", "flag", "");
-            let input: HtmlInputElement =
-                d.create_element("input").expect("input").dyn_into().expect("input");
-            input.set_type("checkbox");
-            input.set_checked(get(&defaults));
-            input.set_attribute("data-setting", name).ok();
-            append(&wrapper, &input);
-            append(&wrapper, &element(&d, "span", "", label));
-            append(&settings, &wrapper);
-            self.listen(&input, "change", move |e| {
-                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-                Some(Command::Flag(name, input.checked()))
-            });
+        for f in &FIELDS {
+            match f.access {
+                Access::Flag(get, _) => {
+                    let wrapper = element(&d, "label", "flag", "");
+                    let input: HtmlInputElement =
+                        d.create_element("input").expect("input").dyn_into().expect("input");
+                    input.set_type("checkbox");
+                    input.set_checked(get(&defaults));
+                    input.set_attribute("data-setting", f.name).ok();
+                    append(&wrapper, &input);
+                    append(&wrapper, &element(&d, "span", "", f.label));
+                    append(&settings, &wrapper);
+                    self.listen(&input, "change", move |e| {
+                        let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+                        Some(Command::Flag(f, input.checked()))
+                    });
+                }
+                Access::Number(get, _) => {
+                    let (row, input) = self.number_input(f.name, f.label, f.unit, f.range, get(&defaults));
+                    input.set_attribute("data-setting", f.name).ok();
+                    append(&settings, &row);
+                    self.listen_number(&input, f, None);
+                }
+                Access::Six(get, _) => {
+                    let (row, input) = self.number_input(f.name, f.label, f.unit, f.range, get(&defaults)[0]);
+                    input.set_attribute("title", "Sets all six; open “per joint” to set one").ok();
+                    input.set_attribute("data-setting", f.name).ok();
+                    append(&settings, &row);
+                    self.listen_number(&input, f, None);
+                    let details = element(&d, "details", "per-joint", "");
+                    let axes = if f.name.ends_with("Op") { OP_AXES } else { JOINTS };
+                    append(&details, &element(&d, "summary", "", &format!("{} per {}", f.label, axes.0)));
+                    let grid = element(&d, "div", "six", "");
+                    for (i, axis) in axes.1.iter().enumerate() {
+                        let cell = element(&d, "label", "", "");
+                        append(&cell, &element(&d, "span", "unit", axis));
+                        let input = d.create_element("input").expect("input");
+                        input.set_attribute("type", "number").ok();
+                        input.set_attribute("step", "any").ok();
+                        input.set_attribute("min", &f.range.0.to_string()).ok();
+                        input.set_attribute("max", &f.range.1.to_string()).ok();
+                        input.set_attribute("value", &get(&defaults)[i].to_string()).ok();
+                        let name = format!("{}.{}", f.name, i + 1);
+                        input.set_attribute("data-setting", &name).ok();
+                        input
+                            .set_attribute(
+                                "aria-label",
+                                &format!(
+                                    "{}, {} {axis} [{}], {} to {}",
+                                    f.label, axes.0, f.unit, f.range.0, f.range.1
+                                ),
+                            )
+                            .ok();
+                        append(&cell, &input);
+                        append(&grid, &cell);
+                        self.listen_number(&input, f, Some(i));
+                    }
+                    append(&details, &grid);
+                    append(&settings, &details);
+                }
+            }
         }
-        for setting in &NUMBERS {
-            let (row, input) = self.number_input(
-                setting.name,
-                setting.label,
-                setting.unit,
-                setting.range,
-                (setting.get)(&defaults),
-            );
-            input.set_attribute("data-setting", setting.name).ok();
-            append(&settings, &row);
-            let name = setting.name;
-            self.listen(&input, "change", move |e| {
-                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-                Some(Command::Number(name, input.value()))
-            });
-        }
+    }
+
+    fn listen_number(&mut self, input: &Element, f: &'static Field, index: Option<usize>) {
+        self.listen(input, "change", move |e| {
+            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+            Some(Command::Number(f, index, input.value()))
+        });
     }
 
     /// A labelled number input with its unit and range shown, and a place for a refusal's reason.
@@ -475,37 +390,70 @@ impl Panel {
         }
     }
 
-    /// Applies a numeric setting typed into the panel: refused with a visible reason (and the old value put
-    /// back) when it is not a number or out of range; applied otherwise.
-    pub fn apply_number(&self, lab: &mut Lab, name: &str, text: &str) {
-        let Some(setting) = NUMBERS.iter().find(|s| s.name == name) else { return };
+    /// Applies a numeric setting typed into the panel (joint `index` of a six-vector, or all of it): refused
+    /// with a visible reason (and the old value put back) when it is not a number or out of range.
+    pub fn apply_number(&mut self, lab: &mut Lab, f: &'static Field, index: Option<usize>, text: &str) {
         let mut next = *lab.settings();
         let result = match text.trim().parse::<f64>() {
             Ok(x) if x.is_finite() => {
-                (setting.set)(&mut next, x);
+                match (f.access, index) {
+                    (Access::Number(_, set), _) => *set(&mut next) = x,
+                    (Access::Six(_, set), Some(i)) => set(&mut next)[i] = x,
+                    (Access::Six(_, set), None) => set(&mut next).fill(x),
+                    (Access::Flag(..), _) => return,
+                }
                 lab.set_settings(next).map_err(|e| e.to_string())
             }
             _ => Err(format!("'{text}' is not a number")),
         };
-        match result {
-            Ok(()) => self.reason(name, ""),
-            Err(reason) => {
-                self.reason(name, &reason);
-                if let Ok(Some(e)) = self.document.query_selector(&format!("[data-setting=\"{name}\"]"))
-                    && let Ok(input) = e.dyn_into::<HtmlInputElement>()
-                {
-                    input.set_value(&(setting.get)(lab.settings()).to_string());
-                }
-            }
-        }
+        self.reason(f.name, result.as_ref().err().map_or("", String::as_str));
+        // Show what the lab now has (the old value after a refusal; all six after a per-joint change).
+        self.show_settings(lab.settings());
     }
 
     /// Applies a boolean setting.
-    pub fn apply_flag(&self, lab: &mut Lab, name: &str, value: bool) {
-        if let Some((_, _, _, set)) = FLAGS.iter().find(|f| f.0 == name) {
+    pub fn apply_flag(&mut self, lab: &mut Lab, f: &'static Field, value: bool) {
+        if let Access::Flag(_, set) = f.access {
             let mut next = *lab.settings();
-            set(&mut next, value);
+            *set(&mut next) = value;
             let _ = lab.set_settings(next);
+        }
+        self.show_settings(lab.settings());
+    }
+
+    /// Puts `settings` into every settings control (after a change from the panel, a script or a link).
+    fn show_settings(&mut self, settings: &Settings) {
+        self.shown_settings = Some(*settings);
+        let input = |name: &str| -> Option<HtmlInputElement> {
+            self.document.query_selector(&format!("[data-setting=\"{name}\"]")).ok()??.dyn_into().ok()
+        };
+        for f in &FIELDS {
+            match f.access {
+                Access::Flag(get, _) => {
+                    if let Some(i) = input(f.name) {
+                        i.set_checked(get(settings));
+                    }
+                }
+                Access::Number(get, _) => {
+                    if let Some(i) = input(f.name) {
+                        i.set_value(&get(settings).to_string());
+                    }
+                }
+                Access::Six(get, _) => {
+                    let v = get(settings);
+                    if let Some(i) = input(f.name) {
+                        // One value when all six agree; empty (with a hint) when they differ.
+                        let same = v.iter().all(|x| *x == v[0]);
+                        i.set_value(&if same { v[0].to_string() } else { String::new() });
+                        i.set_placeholder(if same { "" } else { "per joint" });
+                    }
+                    for (k, x) in v.iter().enumerate() {
+                        if let Some(i) = input(&format!("{}.{}", f.name, k + 1)) {
+                            i.set_value(&x.to_string());
+                        }
+                    }
+                }
+            }
         }
     }
 
@@ -549,6 +497,9 @@ impl Panel {
     /// Writes the slower-changing part of the panel now (also used right after a command, so that a
     /// change made in the panel shows at once).
     fn write_readouts(&mut self, lab: &Lab, peak: &crate::math::Joints, real_time_factor: f64) {
+        if self.shown_settings != Some(*lab.settings()) {
+            self.show_settings(lab.settings());
+        }
         let s = lab.state();
         let settings = lab.settings();
         if self.shown_joint_goal != Some(s.joint_goal) {
@@ -605,6 +556,26 @@ impl Panel {
             };
             bar.set_attribute("data-over", if *hold > 0 { "true" } else { "false" }).ok();
             value.set_text_content(Some(&format!("{:+.1}", peak[i])));
+        }
+    }
+
+    /// Shows what a shared link held that could not be used (as text, never as HTML), or hides the notice
+    /// when nothing was dropped.
+    pub fn notice(&self, problems: &[String]) {
+        let Some(box_) = self.document.get_element_by_id("notice") else { return };
+        if let Some(text) = self.document.get_element_by_id("notice-text") {
+            let shown: Vec<&str> = problems.iter().take(6).map(String::as_str).collect();
+            let more = problems.len().saturating_sub(shown.len());
+            text.set_text_content(Some(&format!(
+                "Part of the link was not used, and the defaults were kept for it: {}{}",
+                shown.join("; "),
+                if more > 0 { format!("; and {more} more") } else { String::new() }
+            )));
+        }
+        if problems.is_empty() {
+            box_.set_attribute("hidden", "").ok();
+        } else {
+            box_.remove_attribute("hidden").ok();
         }
     }
 

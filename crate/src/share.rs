@@ -1,0 +1,248 @@
+//! Shareable state: the settings that differ from the defaults, the mode, the goal and the preset, as a URL
+//! hash (`#mode=goto&preset=ready-all-three&kpOp=300`), and back. Decoding never fails as a whole: each
+//! entry that is unknown, malformed or out of range is dropped with a reason, and its default kept.
+
+use crate::control::Pose;
+use crate::control::modes::Mode;
+use crate::error::check_range;
+use crate::lab::{GOAL_POSITION_RANGE, JOINT_GOAL_RANGE, Lab};
+use crate::math::{Joints, Vec3};
+use crate::settings::{Access, FIELDS, Settings, field};
+use nalgebra::{Quaternion, UnitQuaternion, Vector6};
+
+/// What a link restores.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shared {
+    pub settings: Settings,
+    pub mode: Option<Mode>,
+    pub preset: Option<&'static str>,
+    pub goal: Option<Pose>,
+    pub joint_goal: Option<Joints>,
+}
+
+/// Digits kept after the decimal point: 1 µm or 1 µrad, well below anything the lab resolves.
+const DIGITS: i32 = 6;
+
+/// A number as short text that reads back within 10^-DIGITS.
+fn number(x: f64) -> String {
+    let scale = 10f64.powi(DIGITS);
+    let r = (x * scale).round() / scale;
+    if r == 0.0 { "0".into() } else { format!("{r}") }
+}
+
+fn list(values: impl IntoIterator<Item = f64>) -> String {
+    values.into_iter().map(number).collect::<Vec<_>>().join(",")
+}
+
+fn is_close(a: &Pose, b: &Pose) -> bool {
+    (a.position - b.position).norm() < 1e-9 && a.orientation.angle_to(&b.orientation) < 1e-9
+}
+
+/// The link for `lab` as it is now (without the leading `#`).
+pub fn encode(lab: &Lab) -> String {
+    let mut parts = vec![format!("mode={}", lab.mode().name())];
+    let preset = lab.preset().and_then(|name| crate::presets::presets().into_iter().find(|p| p.name == name));
+    if let Some(p) = &preset {
+        parts.push(format!("preset={}", p.name));
+    }
+    let s = lab.settings();
+    let defaults = Settings::default();
+    for f in &FIELDS {
+        let text = match f.access {
+            Access::Number(get, _) => (get(s) != get(&defaults)).then(|| number(get(s))),
+            Access::Flag(get, _) => (get(s) != get(&defaults)).then(|| u8::from(get(s)).to_string()),
+            Access::Six(get, _) => (get(s) != get(&defaults)).then(|| {
+                let v = get(s);
+                if v.iter().all(|x| *x == v[0]) { number(v[0]) } else { list(v.iter().copied()) }
+            }),
+        };
+        if let Some(text) = text {
+            parts.push(format!("{}={text}", f.name));
+        }
+    }
+    // The goal of the goto modes (hold modes hold where they were switched on; float has none).
+    let mode = lab.mode();
+    if matches!(mode, Mode::NjGoto | Mode::JGoto) {
+        parts.push(format!("jointGoal={}", list(lab.joint_goal().iter().copied())));
+    } else if matches!(mode, Mode::NGoto | Mode::Goto | Mode::Track)
+        && preset.is_none_or(|p| !is_close(&p.goal, lab.goal()))
+    {
+        let g = lab.goal();
+        parts.push(format!("goal={}", list(g.position.iter().copied())));
+        let q = g.orientation.quaternion();
+        parts.push(format!("orientation={}", list([q.w, q.i, q.j, q.k])));
+    }
+    parts.join("&")
+}
+
+/// `%XX` and `+` decoded (invalid escapes are kept as they are).
+fn percent_decode(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                let hex = |b: u8| (b as char).to_digit(16);
+                match (hex(bytes[i + 1]), hex(bytes[i + 2])) {
+                    (Some(h), Some(l)) => {
+                        out.push((h * 16 + l) as u8);
+                        i += 2;
+                    }
+                    _ => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+fn parse_numbers(value: &str) -> Result<Vec<f64>, String> {
+    value
+        .split(',')
+        .map(|t| t.trim().parse::<f64>().map_err(|_| format!("'{t}' is not a number")))
+        .collect::<Result<Vec<_>, _>>()
+        .and_then(|v| match v.iter().find(|x| !x.is_finite()) {
+            Some(x) => Err(format!("{x} is not a finite number")),
+            None => Ok(v),
+        })
+}
+
+fn parse_fixed<const N: usize>(value: &str) -> Result<[f64; N], String> {
+    let v = parse_numbers(value)?;
+    v.try_into().map_err(|v: Vec<f64>| format!("{} numbers given, {N} expected", v.len()))
+}
+
+/// Short, printable text of what a link held, for the notice (at most 40 characters).
+fn shown(text: &str) -> String {
+    let clean: String = text.chars().map(|c| if c.is_control() { '?' } else { c }).collect();
+    if clean.chars().count() > 40 {
+        format!("{}…", clean.chars().take(40).collect::<String>())
+    } else {
+        clean
+    }
+}
+
+/// Applies one settings entry to `settings`, or says why not.
+fn apply_setting(settings: &mut Settings, name: &str, value: &str) -> Result<(), String> {
+    let f = field(name).ok_or_else(|| "unknown name".to_string())?;
+    let (min, max) = f.range;
+    let checked = |i: Option<usize>, x: f64| check_range(f.name, i, x, min, max).map_err(|e| e.to_string());
+    match f.access {
+        Access::Flag(_, set) => {
+            *set(settings) = match value {
+                "1" | "true" => true,
+                "0" | "false" => false,
+                _ => return Err("use 1 or 0".into()),
+            }
+        }
+        Access::Number(_, set) => *set(settings) = checked(None, parse_fixed::<1>(value)?[0])?,
+        Access::Six(_, set) => {
+            let v = parse_numbers(value)?;
+            let six: Vector6<f64> = match v.len() {
+                1 => Vector6::repeat(checked(None, v[0])?),
+                6 => {
+                    for (i, x) in v.iter().enumerate() {
+                        checked(Some(i), *x)?;
+                    }
+                    Vector6::from_column_slice(&v)
+                }
+                n => return Err(format!("{n} numbers given, 1 or 6 expected")),
+            };
+            *set(settings) = six;
+        }
+    }
+    Ok(())
+}
+
+/// What `hash` (with or without its leading `#`) restores, and a reason for each entry it could not use.
+pub fn decode(hash: &str) -> (Shared, Vec<String>) {
+    let hash = hash.strip_prefix('#').unwrap_or(hash);
+    let mut shared =
+        Shared { settings: Settings::default(), mode: None, preset: None, goal: None, joint_goal: None };
+    let mut problems = Vec::new();
+    let mut position: Option<Vec3> = None;
+    let mut orientation: Option<UnitQuaternion<f64>> = None;
+    for entry in hash.split('&').filter(|e| !e.is_empty()) {
+        let (key, value) = entry.split_once('=').unwrap_or((entry, ""));
+        let (key, value) = (percent_decode(key), percent_decode(value));
+        let result: Result<(), String> = match key.as_str() {
+            "mode" => Mode::from_name(&value)
+                .map(|m| shared.mode = Some(m))
+                .ok_or_else(|| format!("unknown mode (one of {})", Mode::names())),
+            "preset" => crate::presets::presets()
+                .into_iter()
+                .find(|p| p.name == value)
+                .map(|p| shared.preset = Some(p.name))
+                .ok_or_else(|| "unknown preset".to_string()),
+            "goal" => parse_fixed::<3>(&value).and_then(|p| {
+                for (i, x) in p.iter().enumerate() {
+                    check_range("goal", Some(i), *x, -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)
+                        .map_err(|e| e.to_string())?;
+                }
+                position = Some(Vec3::from(p));
+                Ok(())
+            }),
+            "orientation" => parse_fixed::<4>(&value).and_then(|[w, x, y, z]| {
+                let q = Quaternion::new(w, x, y, z);
+                if q.norm() < 1e-6 {
+                    return Err("a zero quaternion".into());
+                }
+                orientation = Some(UnitQuaternion::from_quaternion(q));
+                Ok(())
+            }),
+            "jointGoal" => parse_fixed::<6>(&value).and_then(|q| {
+                for (i, x) in q.iter().enumerate() {
+                    check_range("jointGoal", Some(i), *x, -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)
+                        .map_err(|e| e.to_string())?;
+                }
+                shared.joint_goal = Some(Joints::from(q));
+                Ok(())
+            }),
+            name => {
+                let mut next = shared.settings;
+                apply_setting(&mut next, name, &value).map(|()| shared.settings = next)
+            }
+        };
+        if let Err(reason) = result {
+            problems.push(format!("{}={}: {reason}", shown(&key), shown(&value)));
+        }
+    }
+    match (position, orientation) {
+        (Some(position), orientation) => {
+            shared.goal =
+                Some(Pose { position, orientation: orientation.unwrap_or_else(UnitQuaternion::identity) });
+            if orientation.is_none() {
+                problems.push("goal: no orientation given, the identity used".into());
+            }
+        }
+        (None, Some(_)) => problems.push("orientation: no goal position given, ignored".into()),
+        (None, None) => {}
+    }
+    if let Err(e) = shared.settings.validate() {
+        problems.push(format!("settings: {e}; the defaults used"));
+        shared.settings = Settings::default();
+    }
+    (shared, problems)
+}
+
+/// Applies what a link restores to `lab`: settings, then the preset (its start and goal), then the mode
+/// and the goals. Everything in `shared` has been validated by `decode`.
+pub fn apply(lab: &mut Lab, shared: &Shared) {
+    let _ = lab.set_settings(shared.settings);
+    if let Some(name) = shared.preset {
+        let _ = lab.load_preset(name);
+    }
+    if let Some(mode) = shared.mode {
+        lab.set_mode(mode);
+    }
+    if let Some(goal) = shared.goal {
+        let _ = lab.set_goal_pose(goal);
+    }
+    if let Some(q) = shared.joint_goal {
+        let _ = lab.set_joint_goal(q);
+    }
+}
