@@ -302,7 +302,12 @@ impl View {
                 Command::Step => {
                     let _ = lab.step(1);
                 }
-                Command::Speed(speed) => self.speed = speed,
+                Command::Speed(speed) => {
+                    self.speed = speed;
+                    panel.set_speed(speed);
+                }
+                Command::ResetView => self.camera = OrbitCamera::default(),
+                Command::Help(show) => panel.help(show),
             }
         }
     }

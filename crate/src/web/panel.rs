@@ -28,6 +28,60 @@ pub enum Command {
     TogglePause,
     Step,
     Speed(f64),
+    ResetView,
+    /// Show (true), hide (false) or toggle (None) the keyboard help.
+    Help(Option<bool>),
+}
+
+/// The keyboard shortcuts: the key as shown, `KeyboardEvent.key` values, and what it does.
+pub const SHORTCUTS: [(&str, &[&str], &str); 13] = [
+    ("Space", &[" "], "pause / run"),
+    (".", &["."], "step one servo tick (while paused)"),
+    ("R", &["r", "R"], "reset to the home pose"),
+    ("F", &["f", "F"], "float mode"),
+    ("H", &["h", "H"], "hold mode (hold the current pose)"),
+    ("J", &["j", "J"], "jgoto mode (joint goal)"),
+    ("G", &["g", "G"], "goto mode (operational-space goal)"),
+    ("T", &["t", "T"], "track mode (trajectory to the goal)"),
+    ("1 – 9", &["1", "2", "3", "4", "5", "6", "7", "8", "9"], "load scenario 1 – 9"),
+    ("V", &["v", "V"], "reset the camera"),
+    ("+ / −", &["+", "=", "-"], "speed up / slow down the simulation"),
+    ("?", &["?"], "show or hide this help"),
+    ("Esc", &["Escape"], "close this help"),
+];
+
+/// The speeds the + and − keys step through (simulated seconds per real second).
+const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0];
+
+/// What key `key` asks for, with the speed now `speed`.
+fn command_for_key(key: &str, speed: f64) -> Option<Command> {
+    let step = |up: bool| {
+        let next = if up {
+            SPEEDS.iter().copied().find(|s| *s > speed + 1e-9).unwrap_or(speed)
+        } else {
+            SPEEDS.iter().rev().copied().find(|s| *s < speed - 1e-9).unwrap_or(speed)
+        };
+        Command::Speed(next)
+    };
+    Some(match key {
+        " " => Command::TogglePause,
+        "." => Command::Step,
+        "r" | "R" => Command::Reset,
+        "f" | "F" => Command::Mode(Mode::Float),
+        "h" | "H" => Command::Mode(Mode::Hold),
+        "j" | "J" => Command::Mode(Mode::JGoto),
+        "g" | "G" => Command::Mode(Mode::Goto),
+        "t" | "T" => Command::Mode(Mode::Track),
+        "v" | "V" => Command::ResetView,
+        "+" | "=" => step(true),
+        "-" => step(false),
+        "?" => Command::Help(None),
+        "Escape" => Command::Help(Some(false)),
+        digit => {
+            let n: usize = digit.parse().ok().filter(|n| (1..=9).contains(n))?;
+            Command::Preset(crate::presets::presets().get(n - 1)?.name)
+        }
+    })
 }
 
 /// How the per-entry fields of a six-vector setting are named: per joint, or per operational-space axis.
@@ -41,6 +95,12 @@ pub struct Panel {
     listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
     readout: Element,
     bars: Vec<(HtmlElement, Element)>,
+    /// The keyboard help overlay, the speed field and the speed the keys step from.
+    help: Option<Element>,
+    speed_input: Option<HtmlInputElement>,
+    speed: Rc<std::cell::Cell<f64>>,
+    /// The pause button (pressed while paused).
+    pause_button: Option<Element>,
     /// The settings the controls last showed.
     shown_settings: Option<Settings>,
     /// Each joint's q and q̇ cells.
@@ -106,6 +166,10 @@ impl Panel {
             bars: Vec::new(),
             joint_readouts: Vec::new(),
             shown_settings: None,
+            help: None,
+            speed_input: None,
+            speed: Rc::new(std::cell::Cell::new(1.0)),
+            pause_button: None,
             mode_buttons: Vec::new(),
             lights: Vec::new(),
             measures: None,
@@ -119,6 +183,7 @@ impl Panel {
             paused: false,
         };
         panel.build(&root);
+        panel.build_keyboard();
         Some(panel)
     }
 
@@ -160,6 +225,10 @@ impl Panel {
             b.set_attribute("title", title).ok();
             b.set_attribute("type", "button").ok();
             append(&row, &b);
+            if action == "pause" {
+                b.set_attribute("aria-pressed", "false").ok();
+                self.pause_button = Some(b.clone());
+            }
             self.listen(&b, "click", move |_| match action {
                 "pause" => Some(Command::TogglePause),
                 "step" => Some(Command::Step),
@@ -169,6 +238,7 @@ impl Panel {
         append(&run, &row);
         let speed = self.number_input("speed", "Speed", "×", (0.1, 4.0), 1.0);
         append(&run, &speed.0);
+        self.speed_input = speed.1.clone().dyn_into().ok();
         self.listen(&speed.1, "change", |e| {
             let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
             input.value().parse::<f64>().ok().filter(|x| (0.1..=4.0).contains(x)).map(Command::Speed)
@@ -340,6 +410,80 @@ impl Panel {
                     append(&settings, &details);
                 }
             }
+        }
+    }
+
+    /// The keyboard shortcuts (on the document, ignored while typing in a field or with a modifier held)
+    /// and the help overlay that lists them.
+    fn build_keyboard(&mut self) {
+        let d = self.document.clone();
+        let Some(body) = d.body() else { return };
+        let help = element(&d, "div", "help", "");
+        help.set_id("help");
+        help.set_attribute("role", "dialog").ok();
+        help.set_attribute("aria-modal", "false").ok();
+        help.set_attribute("aria-labelledby", "help-title").ok();
+        help.set_attribute("hidden", "").ok();
+        let title = element(&d, "h2", "", "Keyboard shortcuts");
+        title.set_id("help-title");
+        append(&help, &title);
+        let table = element(&d, "table", "", "");
+        for (key, _, what) in SHORTCUTS {
+            let row = element(&d, "tr", "", "");
+            let k = element(&d, "td", "", "");
+            append(&k, &element(&d, "kbd", "", key));
+            append(&row, &k);
+            append(&row, &element(&d, "td", "", what));
+            append(&table, &row);
+        }
+        append(&help, &table);
+        let close = element(&d, "button", "", "Close");
+        close.set_attribute("type", "button").ok();
+        close.set_attribute("data-action", "close-help").ok();
+        append(&help, &close);
+        self.listen(&close, "click", |_| Some(Command::Help(Some(false))));
+        body.append_child(&help).ok();
+        self.help = Some(help);
+        if let Some(button) = d.get_element_by_id("help-button") {
+            self.listen(&button, "click", |_| Some(Command::Help(None)));
+        }
+        let speed = Rc::clone(&self.speed);
+        let document: Element = d.document_element().expect("document element");
+        self.listen(&document, "keydown", move |e| {
+            let e: &web_sys::KeyboardEvent = e.dyn_ref()?;
+            if e.ctrl_key() || e.meta_key() || e.alt_key() || (e.repeat() && e.key() != ".") {
+                return None;
+            }
+            let typing = e.target().and_then(|t| t.dyn_into::<Element>().ok()).is_some_and(|t| {
+                matches!(t.tag_name().as_str(), "INPUT" | "TEXTAREA" | "SELECT")
+                    || t.has_attribute("contenteditable")
+            });
+            if typing {
+                return None;
+            }
+            let command = command_for_key(&e.key(), speed.get())?;
+            e.prevent_default();
+            Some(command)
+        });
+    }
+
+    /// Shows, hides or toggles the keyboard help.
+    pub fn help(&self, show: Option<bool>) {
+        if let Some(help) = &self.help {
+            let show = show.unwrap_or_else(|| help.has_attribute("hidden"));
+            if show {
+                help.remove_attribute("hidden").ok()
+            } else {
+                help.set_attribute("hidden", "").ok()
+            };
+        }
+    }
+
+    /// Records the simulation speed (for the + and − keys and the speed field).
+    pub fn set_speed(&self, speed: f64) {
+        self.speed.set(speed);
+        if let Some(input) = &self.speed_input {
+            input.set_value(&speed.to_string());
         }
     }
 
@@ -594,5 +738,9 @@ impl Panel {
     /// Records whether the simulation is paused (for the readout).
     pub fn set_paused(&mut self, paused: bool) {
         self.paused = paused;
+        if let Some(b) = &self.pause_button {
+            b.set_attribute("aria-pressed", if paused { "true" } else { "false" }).ok();
+            b.set_text_content(Some(if paused { "Run" } else { "Pause" }));
+        }
     }
 }
