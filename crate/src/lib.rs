@@ -5,6 +5,7 @@
 
 pub mod api;
 pub mod camera;
+pub mod comparison;
 pub mod control;
 pub mod error;
 pub mod gizmo;

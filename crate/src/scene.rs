@@ -184,6 +184,8 @@ pub struct Overlays<'a> {
     pub gizmo: Option<GizmoView>,
     /// The joint goal, drawn as a translucent ghost arm (joint-space modes).
     pub ghost: Option<Joints>,
+    /// The A/B comparison arm (singularity handling off), drawn translucent in `COMPARISON_COLOR`.
+    pub comparison: Option<Joints>,
     /// The locks the controller is in: their singular directions are drawn at the wrist.
     pub locks: Locks,
     /// Recent wrist-centre positions, oldest first.
@@ -208,6 +210,8 @@ pub const HOVER_COLOR: Color = [1.0, 0.92, 0.3];
 /// The gizmo's colour when the goal is out of reach.
 pub const UNREACHABLE_COLOR: Color = [0.55, 0.55, 0.58];
 const TRAIL_COLOR: Color = [0.95, 0.7, 0.25];
+/// The A/B comparison arm's tint (a translucent red: "handling off").
+pub const COMPARISON_COLOR: Color = [1.0, 0.3, 0.25];
 
 /// A circle of `segments` lines about `axis` (unit) through `center`, of `radius`.
 fn ring(center: Vec3, axis: &Vec3, radius: f64, segments: usize, color: Color) -> impl Iterator<Item = Line> {
@@ -261,6 +265,11 @@ impl Scene {
         }));
         if let Some(q) = overlays.ghost {
             self.ghost.extend(ArmSolids::new(&Kinematics::new(&q)).all());
+        }
+        if let Some(q) = overlays.comparison {
+            self.ghost.extend(
+                ArmSolids::new(&Kinematics::new(&q)).all().map(|c| Cylinder { color: COMPARISON_COLOR, ..c }),
+            );
         }
         if let Some(view) = overlays.gizmo {
             self.add_gizmo(&view);

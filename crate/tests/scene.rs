@@ -68,11 +68,13 @@ fn overlays_draw_the_gizmo_at_the_goal_the_ghost_and_one_marker_per_lock() {
         &Overlays {
             gizmo: Some(GizmoView { goal, gizmo, hovered: None, reachable: true }),
             ghost: Some(q),
+            comparison: Some(puma_lab::Joints::zeros()),
             locks: Locks { head: true, elbow: false, wrist: true },
             trail: &trail,
         },
     );
-    assert_eq!(scene.ghost.len(), 8, "the ghost is a whole arm");
+    assert_eq!(scene.ghost.len(), 16, "the ghost and the comparison arm are whole arms");
+    assert!(scene.ghost[8..].iter().all(|c| c.color == puma_lab::scene::COMPARISON_COLOR));
     let centre =
         scene.overlay.iter().filter(|c| ((c.start() + c.end()) * 0.5 - goal.position).norm() < 1e-9).count();
     assert!(centre >= 1, "no gizmo centre at the goal");

@@ -35,6 +35,8 @@ test('loadPreset resets to the start in goto mode and the arm reaches the goal w
   assert.deepEqual(s0.goal.position, preset.position);
   assert.deepEqual(s0.singularities, { head: true, elbow: true, wrist: true }, 'the ready pose is in all three locks');
   assert.equal(s0.nPrime, 3);
+  assert.equal(s0.preset, 'ready-all-three', 'state().preset names the preset loaded');
+  assert.equal(new Lab().state().preset, null, 'no preset in a new lab');
   l.step(5000);
   const s = l.state();
   const err = Math.hypot(...s.position.map((x, i) => x - preset.position[i]));

@@ -218,3 +218,43 @@ test('every setting control round-trips to lab.settings(), the per-joint entries
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
+
+test('the A/B switch runs a translucent red arm with handling off from the same start', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    const redPixels = async (name) => {
+      const png = await screenshot(page, name);
+      const box = await page.locator('#view').boundingBox();
+      let n = 0;
+      for (let y = box.y; y < box.y + box.height; y += 2) {
+        for (let x = box.x; x < box.x + box.width; x += 2) {
+          const [r, g, b] = pixel(png, x, y);
+          if (r > 110 && r > g + 45 && r > b + 45) n++;
+        }
+      }
+      return n;
+    };
+    const before = await redPixels('ab-off');
+    assert.equal(await page.evaluate(() => window.labView.view.comparisonState()), null);
+    await page.check('[data-compare]');
+    await page.click('[data-preset="ready-all-three"]');
+    await page.waitForFunction(() => window.lab.state().time > 3.5, null, { timeout: 60_000 });
+    const [a, b] = await page.evaluate(() => [window.lab.state(), window.labView.view.comparisonState()]);
+    assert.ok(b, 'the comparison runs');
+    assert.ok(Math.abs(b.time - a.time) < 1e-9, `in step: ${a.time} vs ${b.time}`);
+    assert.equal(b.preset, 'ready-all-three');
+    assert.ok(a.torqueRatioPeak < 1, `A (handling on) peak ratio ${a.torqueRatioPeak}`);
+    assert.ok(b.torqueRatioPeak > 1, `B (handling off) peak ratio ${b.torqueRatioPeak}`);
+    assert.ok(!a.q.every((x, i) => Math.abs(x - b.q[i]) < 1e-3), 'the two arms moved differently');
+    await frames(page);
+    const text = await page.textContent('#comparison-readout');
+    assert.match(text, /handling off/);
+    const during = await redPixels('ab-on-ready-all-three');
+    assert.ok(during > before + 200, `the red comparison arm is drawn: ${before} → ${during} red pixels`);
+    // B turns it off again; the comparison stops.
+    await page.keyboard.press('b');
+    await frames(page);
+    assert.equal(await page.evaluate(() => window.labView.view.comparisonState()), null);
+    assert.equal(await page.isChecked('[data-compare]'), false);
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});

@@ -155,6 +155,43 @@ fn quaternion_array(q: &nalgebra::UnitQuaternion<f64>) -> Array {
     numbers([q.w, q.i, q.j, q.k].iter())
 }
 
+/// `lab`'s state as a plain JS object (`LabState`, plus `preset`).
+pub fn state_object(lab: &Lab) -> Object {
+    let s = lab.state();
+    let out = Object::new();
+    set(&out, "time", &s.time.into());
+    set(&out, "mode", &s.mode.name().into());
+    set(&out, "q", &numbers(s.q.iter()));
+    set(&out, "dq", &numbers(s.dq.iter()));
+    set(&out, "tau", &numbers(s.tau.iter()));
+    set(&out, "tauCommanded", &numbers(s.tau_commanded.iter()));
+    set(&out, "position", &numbers(s.pose.position.iter()));
+    set(&out, "orientation", &quaternion_array(&s.pose.orientation));
+    let goal = Object::new();
+    set(&goal, "position", &numbers(s.goal.position.iter()));
+    set(&goal, "orientation", &quaternion_array(&s.goal.orientation));
+    set(&goal, "jointGoal", &numbers(s.joint_goal.iter()));
+    set(&out, "goal", &goal);
+    set(&out, "jointGoal", &numbers(s.joint_goal.iter()));
+    let locks = Object::new();
+    set(&locks, "head", &s.singularities.head.into());
+    set(&locks, "elbow", &s.singularities.elbow.into());
+    set(&locks, "wrist", &s.singularities.wrist.into());
+    set(&out, "singularities", &locks);
+    let f = crate::model::singularity::SingularityFunctions::new(&s.q);
+    let measures = Object::new();
+    set(&measures, "head", &f.head.into());
+    set(&measures, "elbow", &f.elbow.into());
+    set(&measures, "wrist", &f.wrist.into());
+    set(&out, "singularityFunctions", &measures);
+    set(&out, "nPrime", &(6 - s.singularities.count() as u32).into());
+    set(&out, "torqueRatioPeak", &s.torque_ratio_peak.into());
+    set(&out, "diverged", &s.diverged.into());
+    set(&out, "message", &s.message.into());
+    set(&out, "preset", &lab.preset().map_or(JsValue::NULL, JsValue::from_str));
+    out
+}
+
 /// The simulated PUMA 560 and its controller, for the page, the console and Node scripts.
 #[wasm_bindgen(js_name = Lab)]
 #[derive(Debug)]
@@ -263,40 +300,9 @@ impl JsLab {
         self.lab.step(n as u32).map_err(fail)
     }
 
-    /// Everything `LabState` lists in `spec/js-api.md`.
+    /// Everything `LabState` lists in `spec/js-api.md`, and `preset` (the preset last loaded, or null).
     pub fn state(&self) -> Object {
-        let s = self.lab.state();
-        let out = Object::new();
-        set(&out, "time", &s.time.into());
-        set(&out, "mode", &s.mode.name().into());
-        set(&out, "q", &numbers(s.q.iter()));
-        set(&out, "dq", &numbers(s.dq.iter()));
-        set(&out, "tau", &numbers(s.tau.iter()));
-        set(&out, "tauCommanded", &numbers(s.tau_commanded.iter()));
-        set(&out, "position", &numbers(s.pose.position.iter()));
-        set(&out, "orientation", &quaternion_array(&s.pose.orientation));
-        let goal = Object::new();
-        set(&goal, "position", &numbers(s.goal.position.iter()));
-        set(&goal, "orientation", &quaternion_array(&s.goal.orientation));
-        set(&goal, "jointGoal", &numbers(s.joint_goal.iter()));
-        set(&out, "goal", &goal);
-        set(&out, "jointGoal", &numbers(s.joint_goal.iter()));
-        let locks = Object::new();
-        set(&locks, "head", &s.singularities.head.into());
-        set(&locks, "elbow", &s.singularities.elbow.into());
-        set(&locks, "wrist", &s.singularities.wrist.into());
-        set(&out, "singularities", &locks);
-        let f = crate::model::singularity::SingularityFunctions::new(&s.q);
-        let measures = Object::new();
-        set(&measures, "head", &f.head.into());
-        set(&measures, "elbow", &f.elbow.into());
-        set(&measures, "wrist", &f.wrist.into());
-        set(&out, "singularityFunctions", &measures);
-        set(&out, "nPrime", &(6 - s.singularities.count() as u32).into());
-        set(&out, "torqueRatioPeak", &s.torque_ratio_peak.into());
-        set(&out, "diverged", &s.diverged.into());
-        set(&out, "message", &s.message.into());
-        out
+        state_object(&self.lab)
     }
 
     /// The named scenarios: `[{ name, description, q0, position, orientation }]`.

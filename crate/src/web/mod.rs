@@ -117,6 +117,8 @@ pub struct View {
     hash_changed: Rc<Cell<bool>>,
     _hash_listener: Option<Closure<dyn FnMut()>>,
     frames: u64,
+    /// The A/B comparison arm (handling off), while it is switched on.
+    comparison: Option<crate::comparison::Comparison>,
 }
 
 /// Starts the 3D view on `canvas` (WebGPU when available, WebGL2 otherwise).
@@ -163,6 +165,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         hash_changed,
         _hash_listener: hash_listener,
         frames: 0,
+        comparison: None,
     })
 }
 
@@ -308,6 +311,11 @@ impl View {
                 }
                 Command::ResetView => self.camera = OrbitCamera::default(),
                 Command::Help(show) => panel.help(show),
+                Command::Compare(on) => {
+                    let on = on.unwrap_or(self.comparison.is_none());
+                    self.comparison = on.then(|| crate::comparison::Comparison::new(lab));
+                    panel.set_comparing(on);
+                }
             }
         }
     }
@@ -495,6 +503,13 @@ impl View {
         out
     }
 
+    /// The A/B comparison lab's state (singularity handling off), as `lab.state()`, or null when the
+    /// comparison is off; for tests and tools.
+    #[wasm_bindgen(js_name = comparisonState)]
+    pub fn comparison_state(&self) -> JsValue {
+        self.comparison.as_ref().map_or(JsValue::NULL, |b| crate::api::lab::state_object(b.lab()).into())
+    }
+
     /// Where a base-frame point lands on the canvas, in CSS pixels `[x, y]` (for tests and tools).
     pub fn project(&self, p: JsValue) -> Result<js_sys::Array, JsError> {
         let p = crate::api::convert::read_array::<3>("p", &p)
@@ -517,6 +532,9 @@ impl View {
         self.follow(lab);
         self.apply_inputs(lab);
         self.apply_panel(lab);
+        if let Some(b) = self.comparison.as_mut() {
+            b.follow(lab);
+        }
         let rate = lab.settings().servo_rate;
         let real = if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
         if !self.paused {
@@ -539,12 +557,15 @@ impl View {
         if ran == 0 {
             peak = *lab.tau_commanded();
         }
+        if let Some(b) = self.comparison.as_mut() {
+            b.step(ran);
+        }
         if elapsed > 0.0 && elapsed.is_finite() {
             let factor = f64::from(ran) / rate / elapsed;
             self.real_time_factor += 0.1 * (factor - self.real_time_factor);
         }
         if let Some(panel) = self.panel.as_mut() {
-            panel.update(lab, &peak, self.real_time_factor);
+            panel.update(lab, &peak, self.real_time_factor, self.comparison.as_ref().map(|b| b.lab()));
         }
         let state = lab.sim_state();
         self.q = state.q;
@@ -560,7 +581,8 @@ impl View {
             reachable: reachable(&self.goal.position),
         });
         let ghost = matches!(lab.mode(), Mode::NjGoto | Mode::JGoto).then(|| *lab.joint_goal());
-        let overlays = Overlays { gizmo, ghost, locks: lab.locks(), trail: &self.trail_buffer };
+        let comparison = self.comparison.as_ref().map(|b| b.lab().sim_state().q);
+        let overlays = Overlays { gizmo, ghost, comparison, locks: lab.locks(), trail: &self.trail_buffer };
         self.scene.build_with(&kin, &overlays);
         self.draw()
     }

@@ -31,10 +31,12 @@ pub enum Command {
     ResetView,
     /// Show (true), hide (false) or toggle (None) the keyboard help.
     Help(Option<bool>),
+    /// Switch the A/B comparison arm on (true), off (false) or over (None).
+    Compare(Option<bool>),
 }
 
 /// The keyboard shortcuts: the key as shown, `KeyboardEvent.key` values, and what it does.
-pub const SHORTCUTS: [(&str, &[&str], &str); 13] = [
+pub const SHORTCUTS: [(&str, &[&str], &str); 14] = [
     ("Space", &[" "], "pause / run"),
     (".", &["."], "step one servo tick (while paused)"),
     ("R", &["r", "R"], "reset to the home pose"),
@@ -44,6 +46,7 @@ pub const SHORTCUTS: [(&str, &[&str], &str); 13] = [
     ("G", &["g", "G"], "goto mode (operational-space goal)"),
     ("T", &["t", "T"], "track mode (trajectory to the goal)"),
     ("1 – 9", &["1", "2", "3", "4", "5", "6", "7", "8", "9"], "load scenario 1 – 9"),
+    ("B", &["b", "B"], "A/B: a translucent second arm with singularity handling off"),
     ("V", &["v", "V"], "reset the camera"),
     ("+ / −", &["+", "=", "-"], "speed up / slow down the simulation"),
     ("?", &["?"], "show or hide this help"),
@@ -73,6 +76,7 @@ fn command_for_key(key: &str, speed: f64) -> Option<Command> {
         "g" | "G" => Command::Mode(Mode::Goto),
         "t" | "T" => Command::Mode(Mode::Track),
         "v" | "V" => Command::ResetView,
+        "b" | "B" => Command::Compare(None),
         "+" | "=" => step(true),
         "-" => step(false),
         "?" => Command::Help(None),
@@ -99,6 +103,8 @@ pub struct Panel {
     help: Option<Element>,
     speed_input: Option<HtmlInputElement>,
     speed: Rc<std::cell::Cell<f64>>,
+    /// The A/B checkbox and the line that compares B with A.
+    compare: Option<(HtmlInputElement, Element)>,
     /// The pause button (pressed while paused).
     pause_button: Option<Element>,
     /// The settings the controls last showed.
@@ -170,6 +176,7 @@ impl Panel {
             speed_input: None,
             speed: Rc::new(std::cell::Cell::new(1.0)),
             pause_button: None,
+            compare: None,
             mode_buttons: Vec::new(),
             lights: Vec::new(),
             measures: None,
@@ -344,6 +351,24 @@ impl Panel {
             self.listen(&b, "click", move |_| Some(Command::Preset(name)));
         }
         append(&presets, &grid);
+        let wrapper = element(&d, "label", "flag", "");
+        let compare: HtmlInputElement = d.create_element("input").expect("input").dyn_into().expect("input");
+        compare.set_type("checkbox");
+        compare.set_attribute("data-compare", "").ok();
+        append(&wrapper, &compare);
+        append(
+            &wrapper,
+            &element(&d, "span", "", "A/B: also run a translucent red arm with singularity handling off"),
+        );
+        append(&presets, &wrapper);
+        self.listen(&compare, "change", |e| {
+            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+            Some(Command::Compare(Some(input.checked())))
+        });
+        let readout = element(&d, "div", "measures", "");
+        readout.set_id("comparison-readout");
+        append(&presets, &readout);
+        self.compare = Some((compare, readout));
 
         // Settings, from the settings table: a checkbox per switch, a number field per number, and for a
         // six-vector one field that sets all six plus, folded away, one per joint (or axis).
@@ -479,6 +504,30 @@ impl Panel {
         }
     }
 
+    /// Shows whether the A/B comparison is on (the key and the checkbox both switch it).
+    pub fn set_comparing(&self, on: bool) {
+        if let Some((input, readout)) = &self.compare {
+            input.set_checked(on);
+            if !on {
+                readout.set_text_content(None);
+            }
+        }
+    }
+
+    /// The line comparing B (handling off) with A: peak torque ratio and distance to the goal.
+    fn write_comparison(&self, a: &Lab, b: Option<&Lab>) {
+        let (Some((_, readout)), Some(b)) = (&self.compare, b) else { return };
+        let distance = |lab: &Lab| (lab.state().pose.position - lab.goal().position).norm();
+        readout.set_text_content(Some(&format!(
+            "handling on (solid): peak torque ratio {:.2}, {:.3} m from the goal · handling off (red): {:.2}, {:.3} m{}",
+            a.state().torque_ratio_peak,
+            distance(a),
+            b.state().torque_ratio_peak,
+            distance(b),
+            if b.state().diverged { " (diverged)" } else { "" },
+        )));
+    }
+
     /// Records the simulation speed (for the + and − keys and the speed field).
     pub fn set_speed(&self, speed: f64) {
         self.speed.set(speed);
@@ -605,7 +654,13 @@ impl Panel {
     /// every `READOUT_EVERY` frames the joint-goal sliders, the measures, the readouts and the torque bars.
     /// The bars show each joint's peak demand over the frames since they were last written, red when it
     /// exceeds the limit with the limit switch off (the handout's basic test failing, visibly).
-    pub fn update(&mut self, lab: &Lab, frame_peak: &crate::math::Joints, real_time_factor: f64) {
+    pub fn update(
+        &mut self,
+        lab: &Lab,
+        frame_peak: &crate::math::Joints,
+        real_time_factor: f64,
+        comparison: Option<&Lab>,
+    ) {
         let mode = lab.mode();
         let locks = lab.locks();
         let locks = [locks.head, locks.elbow, locks.wrist];
@@ -635,6 +690,7 @@ impl Panel {
             self.frames_since_readout = 0;
             let peak = std::mem::replace(&mut self.pending_peak, crate::math::Joints::zeros());
             self.write_readouts(lab, &peak, real_time_factor);
+            self.write_comparison(lab, comparison);
         }
     }
 
