@@ -9,6 +9,7 @@ use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{Q_MAX, Q_MIN, ready_pose};
 use crate::model::singularity::SingularityFunctions;
+use crate::push::Push;
 use crate::settings::Settings;
 use crate::sim::{Dynamics, State, integrate};
 use nalgebra::{Quaternion, UnitQuaternion};
@@ -63,6 +64,8 @@ pub struct Lab {
     message: String,
     /// The preset the lab was last loaded from, until the next reset.
     preset: Option<&'static str>,
+    /// The spring pushing the arm, while a link is grabbed.
+    push: Option<Push>,
 }
 
 /// Checks that a joint vector lies within the limits (for `reset`).
@@ -95,6 +98,7 @@ impl Lab {
             diverged: false,
             message: String::new(),
             preset: None,
+            push: None,
         };
         lab.reset(None)?;
         Ok(lab)
@@ -130,6 +134,7 @@ impl Lab {
         self.diverged = false;
         self.message.clear();
         self.preset = None;
+        self.push = None;
         self.start_mode();
         Ok(())
     }
@@ -261,7 +266,12 @@ impl Lab {
         } else {
             tau_commanded
         };
-        match integrate(&self.state, &d, &tau, s.dt()) {
+        // The push spring is an external force: added to what the motors apply, never clamped.
+        let applied = match &self.push {
+            Some(push) => tau + push.torque(&d.kin, &self.state.dq, s.push_stiffness),
+            None => tau,
+        };
+        match integrate(&self.state, &d, &applied, s.dt()) {
             Ok(next) => {
                 let ratio = tau_commanded.component_div(&s.torque_limits).abs().max();
                 self.torque_ratio_peak = self.torque_ratio_peak.max(ratio);
@@ -315,6 +325,16 @@ impl Lab {
         self.set_goal_pose(preset.goal)?;
         self.preset = Some(preset.name);
         Ok(())
+    }
+
+    /// Grabs a link with the push spring (`Some`), or lets go (`None`).
+    pub fn set_push(&mut self, push: Option<Push>) {
+        self.push = push;
+    }
+
+    /// The push spring, while a link is grabbed.
+    pub fn push(&self) -> Option<&Push> {
+        self.push.as_ref()
     }
 
     /// The preset the lab was last loaded from (`None` after a reset).

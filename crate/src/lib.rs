@@ -14,6 +14,7 @@ pub mod math;
 pub mod model;
 pub mod plots;
 pub mod presets;
+pub mod push;
 pub mod scene;
 pub mod settings;
 pub mod share;

@@ -41,6 +41,11 @@ impl Transform {
         self.rotation * p + self.translation
     }
 
+    /// Maps a point in the "to" frame back into the "from" frame (the inverse of `apply`).
+    pub fn inverse_apply(&self, p: &Vec3) -> Vec3 {
+        self.rotation.transpose() * (p - self.translation)
+    }
+
     /// The column `i` of the rotation: the "from" frame's axis i in the "to" frame.
     pub fn axis(&self, i: usize) -> Vec3 {
         self.rotation.column(i).into_owned()

@@ -64,6 +64,47 @@ impl Cylinder {
     pub fn end(&self) -> Vec3 {
         self.base_from_solid.apply(&Vec3::new(0.0, 0.0, self.length))
     }
+
+    /// The distance along `ray` (unit direction) to the first point where it enters the solid cylinder
+    /// (side or caps), if it does, in front of the ray's origin.
+    pub fn intersect(&self, ray: &crate::camera::Ray) -> Option<f64> {
+        let t = &self.base_from_solid;
+        let o = t.inverse_apply(&ray.origin);
+        let d = t.rotation.transpose() * ray.direction;
+        let r2 = self.radius * self.radius;
+        let inside_side = |p: Vec3| p.x * p.x + p.y * p.y <= r2 * (1.0 + 1e-9);
+        let within_length = |z: f64| (-1e-12..=self.length + 1e-12).contains(&z);
+        let mut best: Option<f64> = None;
+        let mut consider = |s: f64| {
+            if s > 0.0 && best.is_none_or(|b| s < b) {
+                best = Some(s);
+            }
+        };
+        // The side: |(o + s d)_xy|² = r².
+        let a = d.x * d.x + d.y * d.y;
+        if a > 1e-18 {
+            let b = o.x * d.x + o.y * d.y;
+            let c = o.x * o.x + o.y * o.y - r2;
+            let disc = b * b - a * c;
+            if disc >= 0.0 {
+                for s in [(-b - disc.sqrt()) / a, (-b + disc.sqrt()) / a] {
+                    if within_length(o.z + s * d.z) {
+                        consider(s);
+                    }
+                }
+            }
+        }
+        // The caps: z = 0 and z = length.
+        if d.z.abs() > 1e-18 {
+            for z in [0.0, self.length] {
+                let s = (z - o.z) / d.z;
+                if inside_side(o + d * s) {
+                    consider(s);
+                }
+            }
+        }
+        best
+    }
 }
 
 /// A rotation whose third column is along `z` (any non-zero vector); the other two complete it.
@@ -137,6 +178,22 @@ impl ArmSolids {
         }
     }
 
+    /// The link each of `all()`'s solids moves with (0 for the fixed pedestal, else 1 to 6).
+    pub const LINKS: [usize; 8] = [0, 1, 1, 2, 3, 3, 5, 6];
+
+    /// The solid a ray first hits, as (link, the hit point in the base frame, the distance along the ray);
+    /// `None` when the ray misses the arm or hits only the fixed pedestal.
+    pub fn pick(&self, ray: &crate::camera::Ray) -> Option<(usize, Vec3, f64)> {
+        let (index, t) = self
+            .all()
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| c.intersect(ray).map(|t| (i, t)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+        let link = Self::LINKS[index];
+        (link > 0).then(|| (link, ray.at(t), t))
+    }
+
     /// All solids in drawing order.
     pub fn all(&self) -> [Cylinder; 8] {
         [
@@ -186,6 +243,8 @@ pub struct Overlays<'a> {
     pub ghost: Option<Joints>,
     /// The A/B comparison arm (singularity handling off), drawn translucent in `COMPARISON_COLOR`.
     pub comparison: Option<Joints>,
+    /// The push spring: from the grabbed point to where it pulls (base frame).
+    pub push: Option<(Vec3, Vec3)>,
     /// The locks the controller is in: their singular directions are drawn at the wrist.
     pub locks: Locks,
     /// Recent wrist-centre positions, oldest first.
@@ -210,6 +269,8 @@ pub const HOVER_COLOR: Color = [1.0, 0.92, 0.3];
 /// The gizmo's colour when the goal is out of reach.
 pub const UNREACHABLE_COLOR: Color = [0.55, 0.55, 0.58];
 const TRAIL_COLOR: Color = [0.95, 0.7, 0.25];
+/// The push spring's colour.
+pub const SPRING_COLOR: Color = [1.0, 0.95, 0.4];
 /// The A/B comparison arm's tint (a translucent red: "handling off").
 pub const COMPARISON_COLOR: Color = [1.0, 0.3, 0.25];
 
@@ -273,6 +334,12 @@ impl Scene {
         }
         if let Some(view) = overlays.gizmo {
             self.add_gizmo(&view);
+        }
+        if let Some((from, to)) = overlays.push {
+            self.overlay_lines.push(Line { from, to, color: SPRING_COLOR });
+            for p in [from, to] {
+                self.overlay.push(Cylinder::centered(p, Vec3::z(), 0.02, 0.012, SPRING_COLOR));
+            }
         }
         self.add_singular_directions(kin, &overlays.locks);
     }

@@ -66,6 +66,8 @@ pub struct Settings {
     pub singularity_bound: SingularityBound,
     /// Include the reflected rotor inertia G²·Jm in the simulated and the controller's A.
     pub rotor_inertia: bool,
+    /// The stiffness of the spring that pushes the arm when a link is grabbed with the mouse [N/m].
+    pub push_stiffness: f64,
 }
 
 impl Default for Settings {
@@ -87,6 +89,7 @@ impl Default for Settings {
             singularity_blend: true,
             singularity_bound: SingularityBound::default(),
             rotor_inertia: true,
+            push_stiffness: 1000.0,
         }
     }
 }
@@ -111,6 +114,9 @@ pub mod range {
     pub const LINEAR_BOUND: (f64, f64) = (0.001, 0.3);
     /// Wrist bound on |s5|.
     pub const WRIST_BOUND: (f64, f64) = (0.001, 0.9);
+    /// Push-spring stiffness [N/m] (at 5000 N/m a 0.2 m pull is 1 kN, about what the arm's motors can
+    /// resist).
+    pub const PUSH_STIFFNESS: (f64, f64) = (0.0, 5000.0);
 }
 
 fn check_all<const N: usize>(
@@ -146,6 +152,8 @@ impl Settings {
         check_range("singularityBound.head", None, b.head, lo, hi)?;
         check_range("singularityBound.elbow", None, b.elbow, lo, hi)?;
         check_range("singularityBound.wrist", None, b.wrist, range::WRIST_BOUND.0, range::WRIST_BOUND.1)?;
+        let (lo, hi) = range::PUSH_STIFFNESS;
+        check_range("pushStiffness", None, self.push_stiffness, lo, hi)?;
         Ok(())
     }
 }
@@ -210,7 +218,7 @@ const fn flag(
 }
 
 /// Every setting, in the panel's order.
-pub const FIELDS: [Field; 16] = [
+pub const FIELDS: [Field; 17] = [
     flag("torqueLimit", "Torque limit", |s| s.torque_limit, |s| &mut s.torque_limit),
     flag(
         "singularityHandling",
@@ -259,6 +267,14 @@ pub const FIELDS: [Field; 16] = [
         range::WRIST_BOUND,
         |s| s.singularity_bound.wrist,
         |s| &mut s.singularity_bound.wrist,
+    ),
+    number(
+        "pushStiffness",
+        "push spring",
+        "N/m",
+        range::PUSH_STIFFNESS,
+        |s| s.push_stiffness,
+        |s| &mut s.push_stiffness,
     ),
 ];
 

@@ -69,6 +69,7 @@ fn overlays_draw_the_gizmo_at_the_goal_the_ghost_and_one_marker_per_lock() {
             gizmo: Some(GizmoView { goal, gizmo, hovered: None, reachable: true }),
             ghost: Some(q),
             comparison: Some(puma_lab::Joints::zeros()),
+            push: Some((goal.position, goal.position + puma_lab::Vec3::x())),
             locks: Locks { head: true, elbow: false, wrist: true },
             trail: &trail,
         },
@@ -85,6 +86,7 @@ fn overlays_draw_the_gizmo_at_the_goal_the_ghost_and_one_marker_per_lock() {
         "an elbow marker without the lock"
     );
     assert!(scene.lines.iter().any(|l| l.from == trail[0] && l.to == trail[1]), "the trail is not drawn");
+    assert!(scene.overlay_lines.iter().any(|l| l.color == puma_lab::scene::SPRING_COLOR), "no push spring");
     let before = (scene.solids.capacity(), scene.overlay.capacity(), scene.lines.capacity());
     scene.build(&kin);
     assert_eq!(scene.overlay.len(), 0, "overlays survived a rebuild without them");
@@ -93,4 +95,39 @@ fn overlays_draw_the_gizmo_at_the_goal_the_ghost_and_one_marker_per_lock() {
         (scene.solids.capacity(), scene.overlay.capacity(), scene.lines.capacity()),
         "rebuilding reallocated"
     );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn rays_hit_cylinders_at_their_surface_and_pick_the_nearest_link() {
+    use puma_lab::Vec3;
+    use puma_lab::camera::Ray;
+    use puma_lab::scene::Cylinder;
+    let c = Cylinder::between(Vec3::zeros(), Vec3::new(0.0, 0.0, 2.0), 0.5, [1.0; 3]);
+    let side = Ray { origin: Vec3::new(3.0, 0.0, 1.0), direction: -Vec3::x() };
+    assert!((c.intersect(&side).unwrap() - 2.5).abs() < 1e-12, "side");
+    let cap = Ray { origin: Vec3::new(0.1, 0.2, 5.0), direction: -Vec3::z() };
+    assert!((c.intersect(&cap).unwrap() - 3.0).abs() < 1e-12, "cap");
+    let miss = Ray { origin: Vec3::new(3.0, 0.0, 2.5), direction: -Vec3::x() };
+    assert_eq!(c.intersect(&miss), None, "above the top");
+    let behind = Ray { origin: Vec3::new(3.0, 0.0, 1.0), direction: Vec3::x() };
+    assert_eq!(c.intersect(&behind), None, "behind the origin");
+
+    // A ray from a camera through the forearm's middle picks link 3 at the forearm's surface.
+    let q = puma_lab::Joints::new(0.3, -0.8, 0.9, 0.5, -0.7, 0.2);
+    let kin = Kinematics::new(&q);
+    let arm = ArmSolids::new(&kin);
+    let mid = (arm.forearm.start() + arm.forearm.end()) * 0.5;
+    let eye = mid + Vec3::new(1.5, -1.0, 0.4);
+    let ray = Ray { origin: eye, direction: (mid - eye).normalize() };
+    let (link, hit, t) = arm.pick(&ray).expect("the forearm is hit");
+    assert_eq!(link, 3);
+    assert!((ray.at(t) - hit).norm() < 1e-12);
+    let axis = (arm.forearm.end() - arm.forearm.start()).normalize();
+    let off_axis = (hit - arm.forearm.start()).cross(&axis).norm();
+    assert!((off_axis - arm.forearm.radius).abs() < 1e-9, "the hit lies on the surface: {off_axis}");
+    // A ray past the arm picks nothing, and the fixed pedestal is not grabbable.
+    let away = Ray { origin: eye, direction: (mid - eye + Vec3::new(0.0, 0.0, 3.0)).normalize() };
+    assert_eq!(arm.pick(&away), None);
+    let pedestal = Ray { origin: Vec3::new(2.0, 0.0, -0.5), direction: -Vec3::x() };
+    assert_eq!(arm.pick(&pedestal), None);
 }

@@ -50,8 +50,8 @@ export function launch({ headless = true, extraArgs = [], env } = {}) {
 }
 
 /** Opens the lab page, collects page errors, and waits until the first frame is drawn. */
-export async function openLab(browser, url, { width = 1280, height = 800, scale = 1 } = {}) {
-  const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: scale });
+export async function openLab(browser, url, { width = 1280, height = 800, scale = 1, hasTouch = false } = {}) {
+  const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: scale, hasTouch });
   const errors = [];
   page.on('pageerror', (error) => errors.push(String(error)));
   page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });

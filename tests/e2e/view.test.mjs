@@ -122,3 +122,123 @@ test('the wrist-lock overlay is drawn at the ready pose and gone after a goto aw
     assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
   });
 });
+
+test('dragging a plane handle moves the goal in that plane only', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await gotoPose(page);
+    const before = await page.evaluate(() => window.lab.state().goal);
+    const h = await page.evaluate(() => window.labView.gizmoHandles());
+    assert.ok(h.xy.every(Number.isFinite), `the xy handle is on screen: ${h.xy}`);
+    // Drag the xy handle diagonally on screen: the goal moves in x and y, never in z.
+    await drag(page, h.xy, [h.xy[0] + 18, h.xy[1] + 12]);
+    const after = await page.evaluate(() => window.lab.state().goal);
+    const d = after.position.map((x, i) => x - before.position[i]);
+    assert.ok(Math.hypot(d[0], d[1]) > 0.01, `the goal moved ${Math.hypot(d[0], d[1]).toFixed(4)} m in the xy plane`);
+    assert.ok(Math.abs(d[2]) < 1e-12, `the goal moved along z by ${d[2]}`);
+    assert.deepEqual(after.orientation, before.orientation, 'a plane drag turned the goal');
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('hovering a gizmo handle highlights it, and leaving it restores its colour', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await gotoPose(page);
+    const h = await page.evaluate(() => window.labView.gizmoHandles());
+    // The x arrow's shaft, a little towards the centre from its grab point.
+    const at = [h.x[0] * 0.8 + h.center[0] * 0.2, h.x[1] * 0.8 + h.center[1] * 0.2];
+    const colour = async (name) => pixel(await screenshot(page, name), at[0], at[1]);
+    await page.mouse.move(20, 700);
+    await frames(page);
+    const plain = await colour('view-gizmo-plain');
+    await page.mouse.move(h.x[0], h.x[1]);
+    await frames(page);
+    assert.equal(await page.evaluate(() => window.labView.view.hovered), 'x');
+    const lit = await colour('view-gizmo-hover-x');
+    await page.mouse.move(20, 700);
+    await frames(page);
+    assert.equal(await page.evaluate(() => window.labView.view.hovered), '');
+    const back = await colour('view-gizmo-unhovered');
+    // Red (the x axis) at rest, yellow under the pointer.
+    assert.ok(plain[0] > 150 && plain[1] < 120, `the x arrow is red at rest: ${plain}`);
+    // (Lit and shaded: yellow is red and green well above blue.)
+    assert.ok(lit[0] > 140 && lit[1] > plain[1] + 60 && lit[2] < lit[1] - 40, `the hovered x arrow is yellow: ${lit} (at rest ${plain})`);
+    assert.deepEqual(back, plain, 'the colour comes back');
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('grabbing a link pushes the arm with a spring, drawn while held, released on letting go', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await page.evaluate(() => window.lab.setMode('float'));
+    await frames(page);
+    const box = await page.locator('#view').boundingBox();
+    const points = await page.evaluate(() => window.labView.view.linkPoints());
+    const forearm = [points[5][0] + box.x, points[5][1] + box.y];
+    const q0 = await page.evaluate(() => window.lab.state().q);
+    const goal = await page.evaluate(() => window.lab.state().goal);
+    await page.mouse.move(forearm[0], forearm[1]);
+    await frames(page);
+    assert.equal(await page.evaluate(() => document.getElementById('view').style.cursor), 'grab', 'a hand over the link');
+    await page.mouse.down();
+    for (let k = 1; k <= 10; k++) {
+      await page.mouse.move(forearm[0] + 8 * k, forearm[1] + 2 * k);
+      await frames(page);
+    }
+    const held = await page.evaluate(() => window.lab.state());
+    assert.ok(held.push, 'state().push while a link is held');
+    assert.equal(held.push.link, 3, 'the forearm is link 3');
+    assert.ok(Math.hypot(...held.push.force) > 1, `the spring pulls: ${held.push.force} N`);
+    await page.waitForTimeout(600);
+    await frames(page);
+    const png = await screenshot(page, 'view-push-spring');
+    const moved = await page.evaluate(() => window.lab.state().q);
+    const dq = Math.max(...moved.map((x, i) => Math.abs(x - q0[i])));
+    assert.ok(dq > 0.02, `the floating arm moved under the spring: ${dq.toFixed(3)} rad`);
+    // The spring is drawn (pale yellow) near where the pointer is.
+    let spring = 0;
+    for (let y = forearm[1] - 40; y < forearm[1] + 60; y++) {
+      for (let x = forearm[0]; x < forearm[0] + 100; x++) {
+        const [r, g, b] = pixel(png, x, y);
+        if (r > 200 && g > 190 && b < 150) spring++;
+      }
+    }
+    assert.ok(spring > 10, `spring pixels: ${spring}`);
+    await page.mouse.up();
+    await frames(page);
+    assert.equal(await page.evaluate(() => window.lab.state().push), null, 'released');
+    assert.deepEqual(await page.evaluate(() => window.lab.state().goal), goal, 'a push does not move the goal');
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('touch: one finger orbits, two fingers pinch to zoom', async () => {
+  await withLab(suite.browser, suite.server.url, { hasTouch: true }, async ({ page, errors }) => {
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', {
+      type, touchPoints: points.map(([x, y], id) => ({ x, y, id, radiusX: 4, radiusY: 4, force: 1 })) });
+    const before = await page.evaluate(() => window.labView.view.linkPoints());
+    // One finger on empty space, dragged sideways: an orbit.
+    await touch('touchStart', [[150, 650]]);
+    for (let k = 1; k <= 8; k++) {
+      await touch('touchMove', [[150 + 20 * k, 650]]);
+      await frames(page);
+    }
+    await touch('touchEnd', []);
+    await frames(page);
+    const orbited = await page.evaluate(() => window.labView.view.linkPoints());
+    const moved = Math.hypot(orbited[7][0] - before[7][0], orbited[7][1] - before[7][1]);
+    assert.ok(moved > 15, `the flange moved ${moved.toFixed(0)} px on screen after a one-finger drag`);
+    // Two fingers moving apart: zoom in.
+    const d0 = await page.evaluate(() => window.labView.view.cameraDistance);
+    await touch('touchStart', [[300, 600], [360, 600]]);
+    for (let k = 1; k <= 8; k++) {
+      await touch('touchMove', [[300 - 15 * k, 600], [360 + 15 * k, 600]]);
+      await frames(page);
+    }
+    await touch('touchEnd', []);
+    await frames(page);
+    const d1 = await page.evaluate(() => window.labView.view.cameraDistance);
+    assert.ok(d1 < d0 * 0.6, `pinching out zoomed in: camera distance ${d0.toFixed(2)} → ${d1.toFixed(2)} m`);
+    assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});

@@ -13,7 +13,7 @@ use nalgebra::Vector6;
 use wasm_bindgen::prelude::*;
 
 /// The names `setSettings` accepts, in `settings()`'s order.
-const SETTING_NAMES: [&str; 14] = [
+const SETTING_NAMES: [&str; 15] = [
     "servoRate",
     "kpJoint",
     "kvJoint",
@@ -28,6 +28,7 @@ const SETTING_NAMES: [&str; 14] = [
     "singularityBlend",
     "singularityBound",
     "rotorInertia",
+    "pushStiffness",
 ];
 
 /// The own enumerable property names of a plain object.
@@ -88,6 +89,7 @@ fn apply_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputEr
             "singularityHandling" => s.singularity_handling = read_bool("singularityHandling", &value)?,
             "singularityBlend" => s.singularity_blend = read_bool("singularityBlend", &value)?,
             "rotorInertia" => s.rotor_inertia = read_bool("rotorInertia", &value)?,
+            "pushStiffness" => s.push_stiffness = read_number("pushStiffness", None, &value)?,
             "singularityBound" => {
                 if !is_plain_object(&value) {
                     return Err(InputError::Invalid {
@@ -148,6 +150,7 @@ fn settings_object(s: &Settings) -> Object {
     set(&bound, "wrist", &s.singularity_bound.wrist.into());
     set(&out, "singularityBound", &bound);
     set(&out, "rotorInertia", &s.rotor_inertia.into());
+    set(&out, "pushStiffness", &s.push_stiffness.into());
     out
 }
 
@@ -189,6 +192,16 @@ pub fn state_object(lab: &Lab) -> Object {
     set(&out, "diverged", &s.diverged.into());
     set(&out, "message", &s.message.into());
     set(&out, "preset", &lab.preset().map_or(JsValue::NULL, JsValue::from_str));
+    let push = lab.push().map_or(JsValue::NULL, |push| {
+        let kin = crate::model::kinematics::Kinematics::new(&s.q);
+        let o = Object::new();
+        set(&o, "link", &(push.link as u32).into());
+        set(&o, "point", &numbers(push.point_in_base(&kin).iter()));
+        set(&o, "target", &numbers(push.target.iter()));
+        set(&o, "force", &numbers(push.force(&kin, &s.dq, lab.settings().push_stiffness).iter()));
+        o.into()
+    });
+    set(&out, "push", &push);
     out
 }
 
@@ -230,6 +243,31 @@ impl JsLab {
     pub fn set_settings(&mut self, partial: JsValue) -> Result<(), JsError> {
         let next = apply_partial(self.lab.settings(), &partial).map_err(|e| js_error("setSettings", &e))?;
         self.lab.set_settings(next).map_err(|e| js_error("setSettings", &e))
+    }
+
+    /// Grabs link `link` (1 to 6) at `point` (in that link's frame [m]) with the push spring and pulls it
+    /// towards `target` (base frame [m]): `setPush({ link, point, target })`. `setPush(null)` lets go.
+    /// The spring's stiffness is the `pushStiffness` setting.
+    #[wasm_bindgen(js_name = setPush)]
+    pub fn set_push(&mut self, push: JsValue) -> Result<(), JsError> {
+        if push.is_null() || push.is_undefined() {
+            self.lab.set_push(None);
+            return Ok(());
+        }
+        let fail = |e: InputError| js_error("setPush", &e);
+        if !is_plain_object(&push) {
+            return Err(fail(InputError::Invalid {
+                arg: "push",
+                reason: format!("must be {{ link, point, target }} or null, got {}", describe(&push)),
+            }));
+        }
+        let link = read_number("link", None, &get(&push, "link")).map_err(fail)?;
+        let point = Vec3::from(read_array::<3>("point", &get(&push, "point")).map_err(fail)?);
+        let target = Vec3::from(read_array::<3>("target", &get(&push, "target")).map_err(fail)?);
+        let push =
+            crate::push::Push::new(link, point, target, crate::lab::GOAL_POSITION_RANGE).map_err(fail)?;
+        self.lab.set_push(Some(push));
+        Ok(())
     }
 
     /// Joint angles `q` (default home), zero velocity, time 0, peaks cleared, goals at the new pose.

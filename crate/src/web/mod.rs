@@ -7,11 +7,13 @@ use crate::camera::{OrbitCamera, Ray};
 use crate::control::Pose;
 use crate::control::modes::Mode;
 use crate::gizmo::{Drag, Gizmo, Handle};
+use crate::lab::GOAL_POSITION_RANGE;
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
 use crate::model::workspace::reachable;
 use crate::plots::is_joint_mode;
+use crate::push::Push;
 use crate::render::gpu::Gpu;
 use crate::render::scene_renderer::SceneRenderer;
 use crate::scene::{ArmSolids, GizmoView, Overlays, Scene};
@@ -65,7 +67,18 @@ enum Gesture {
     Orbit,
     Pan,
     Drag(Drag),
-    Pinch { start_gap: f64, start_distance: f64 },
+    /// Pushing the arm: the grabbed link and point (in its frame), and the camera-facing plane through
+    /// the grab point in which the pointer moves the spring's end.
+    Push {
+        link: usize,
+        point: Vec3,
+        plane_point: Vec3,
+        plane_normal: Vec3,
+    },
+    Pinch {
+        start_gap: f64,
+        start_distance: f64,
+    },
 }
 
 /// A pointer that is down.
@@ -117,6 +130,9 @@ pub struct View {
     hash_changed: Rc<Cell<bool>>,
     _hash_listener: Option<Closure<dyn FnMut()>>,
     frames: u64,
+    /// Whether the pointer hovers over a grabbable link, and the cursor shown.
+    over_arm: bool,
+    cursor: &'static str,
     /// The A/B comparison arm (handling off), while it is switched on.
     comparison: Option<crate::comparison::Comparison>,
 }
@@ -166,6 +182,8 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         _hash_listener: hash_listener,
         frames: 0,
         comparison: None,
+        over_arm: false,
+        cursor: "",
     })
 }
 
@@ -231,16 +249,31 @@ impl View {
                 } else {
                     None
                 };
-                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &self.ray(x, y))) {
+                let ray = self.ray(x, y);
+                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &ray)) {
                     Some(drag) => Gesture::Drag(drag),
                     None if button == 2 || shift => Gesture::Pan,
-                    None => Gesture::Orbit,
+                    // A link under the pointer is grabbed with the push spring; empty space orbits.
+                    None => match (button == 0).then(|| self.arm_under(&ray)).flatten() {
+                        Some((link, hit)) => {
+                            let kin = Kinematics::new(&self.q);
+                            let point = kin.base_from_link[link - 1].inverse_apply(&hit);
+                            let push = Push { link, point, target: hit };
+                            lab.set_push(Some(push));
+                            Gesture::Push { link, point, plane_point: hit, plane_normal: -ray.direction }
+                        }
+                        None => Gesture::Orbit,
+                    },
                 };
+                self.set_cursor();
             }
             Input::Move { id, x, y } => {
                 let Some(index) = self.pointers.iter().position(|p| p.id == id) else {
-                    // A hover: highlight the handle under the pointer.
-                    self.hovered = if self.gizmo_shown { self.gizmo().pick(&self.ray(x, y)) } else { None };
+                    // A hover: highlight the handle under the pointer; show whether a link can be grabbed.
+                    let ray = self.ray(x, y);
+                    self.hovered = if self.gizmo_shown { self.gizmo().pick(&ray) } else { None };
+                    self.over_arm = self.hovered.is_none() && self.arm_under(&ray).is_some();
+                    self.set_cursor();
                     return;
                 };
                 let (dx, dy) = (x - self.pointers[index].x, y - self.pointers[index].y);
@@ -257,6 +290,16 @@ impl View {
                         }
                         self.hovered = Some(drag.handle);
                     }
+                    Gesture::Push { link, point, plane_point, plane_normal } => {
+                        let ray = self.ray(x, y);
+                        let along = ray.direction.dot(&plane_normal);
+                        if along.abs() > 1e-9 {
+                            let target = ray.at((plane_point - ray.origin).dot(&plane_normal) / along);
+                            if let Ok(push) = Push::new(link as f64, point, target, GOAL_POSITION_RANGE) {
+                                lab.set_push(Some(push));
+                            }
+                        }
+                    }
                     Gesture::Pinch { start_gap, start_distance } => {
                         self.camera.distance = start_distance;
                         self.camera.zoom(start_gap / self.pointer_gap().max(1.0));
@@ -266,10 +309,34 @@ impl View {
             }
             Input::Up { id } => {
                 self.pointers.retain(|p| p.id != id);
+                if matches!(self.gesture, Gesture::Push { .. }) {
+                    lab.set_push(None);
+                }
                 self.gesture = Gesture::Idle;
+                self.set_cursor();
             }
             Input::Wheel { delta } => self.camera.zoom((delta * 0.001).exp()),
             Input::ResetView => self.camera = OrbitCamera::default(),
+        }
+    }
+
+    /// The link under `ray` (1 to 6) and the point hit, in the base frame.
+    fn arm_under(&self, ray: &Ray) -> Option<(usize, Vec3)> {
+        ArmSolids::new(&Kinematics::new(&self.q)).pick(ray).map(|(link, hit, _)| (link, hit))
+    }
+
+    /// The canvas cursor: a hand over a grabbable link, closed while pushing; a pointer over a gizmo handle.
+    fn set_cursor(&mut self) {
+        let cursor = match self.gesture {
+            Gesture::Push { .. } => "grabbing",
+            Gesture::Drag(_) => "move",
+            _ if self.hovered.is_some() => "pointer",
+            _ if self.over_arm => "grab",
+            _ => "",
+        };
+        if cursor != self.cursor {
+            self.canvas.style().set_property("cursor", cursor).ok();
+            self.cursor = cursor;
         }
     }
 
@@ -440,8 +507,8 @@ impl View {
         self.inputs.push(Input::ResetView);
     }
 
-    /// The gizmo's grab points as canvas CSS pixels `{ center, x, y, z, rx, ry, rz }`, for the current
-    /// camera (NaN when it is hidden).
+    /// The gizmo's grab points as canvas CSS pixels `{ center, x, y, z, rx, ry, rz, yz, zx, xy }` (the
+    /// last three the plane handles), for the current camera (NaN when it is hidden).
     #[wasm_bindgen(js_name = gizmoHandles)]
     pub fn gizmo_handles(&self) -> Object {
         let (w, h) = self.css_size();
@@ -455,6 +522,10 @@ impl View {
         }
         for (i, name) in ["rx", "ry", "rz"].into_iter().enumerate() {
             point(&out, name, at(gizmo.grab_point(Handle::Ring(i))));
+        }
+        // The plane handles, named by the plane they move the goal in.
+        for (i, name) in ["yz", "zx", "xy"].into_iter().enumerate() {
+            point(&out, name, at(gizmo.grab_point(Handle::Plane(i))));
         }
         out
     }
@@ -501,6 +572,25 @@ impl View {
         }
         set(&out, "locks", &locks);
         out
+    }
+
+    /// The gizmo handle under the pointer (highlighted): "x", "y", "z", "rx", "ry", "rz", "yz", "zx",
+    /// "xy", or "" for none; for tests and tools.
+    #[wasm_bindgen(getter)]
+    pub fn hovered(&self) -> String {
+        match self.hovered {
+            Some(Handle::Axis(i)) => ["x", "y", "z"][i],
+            Some(Handle::Ring(i)) => ["rx", "ry", "rz"][i],
+            Some(Handle::Plane(i)) => ["yz", "zx", "xy"][i],
+            None => "",
+        }
+        .into()
+    }
+
+    /// The camera's distance from its target [m] (zoom), for tests and tools.
+    #[wasm_bindgen(getter, js_name = cameraDistance)]
+    pub fn camera_distance(&self) -> f64 {
+        self.camera.distance
     }
 
     /// The A/B comparison lab's state (singularity handling off), as `lab.state()`, or null when the
@@ -582,7 +672,9 @@ impl View {
         });
         let ghost = matches!(lab.mode(), Mode::NjGoto | Mode::JGoto).then(|| *lab.joint_goal());
         let comparison = self.comparison.as_ref().map(|b| b.lab().sim_state().q);
-        let overlays = Overlays { gizmo, ghost, comparison, locks: lab.locks(), trail: &self.trail_buffer };
+        let push = lab.push().map(|p| (p.point_in_base(&kin), p.target));
+        let overlays =
+            Overlays { gizmo, ghost, comparison, push, locks: lab.locks(), trail: &self.trail_buffer };
         self.scene.build_with(&kin, &overlays);
         self.draw()
     }
