@@ -60,6 +60,9 @@ export async function openLab(browser, url, { width = 1280, height = 800, scale 
   return { page, errors };
 }
 
+/** Waits for two animation frames, so that queued input and state changes are applied and drawn. */
+export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
 /** Runs `body({ page, errors })` on a freshly opened lab page and always closes the page afterwards, so
  *  that no page keeps rendering (SwiftShader shares the machine's two cores) into the next test. */
 export async function withLab(browser, url, options, body) {

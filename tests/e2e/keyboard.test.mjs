@@ -2,10 +2,9 @@
 // lists them, an accessible name on every control, and a usable page at 1280×800 and on a narrow window.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, screenshot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot } from './harness.mjs';
 
 const suite = labSuite();
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 const time = (page) => page.evaluate(() => window.lab.state().time);
 
 test('shortcuts pause, step, reset, switch modes and load scenarios; not while typing in a field', async () => {

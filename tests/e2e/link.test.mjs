@@ -2,10 +2,9 @@
 // shared link) restores them; a malformed link restores what it can and says, as text, what it dropped.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, screenshot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot } from './harness.mjs';
 
 const suite = labSuite();
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 const ready = (page) => page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 60_000 });
 
 test('the URL hash restores settings, mode, preset and goal after a reload', async () => {

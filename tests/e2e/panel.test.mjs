@@ -1,12 +1,11 @@
 // The lab panel in headless Chromium, used as a student would: mode buttons, settings that round-trip to
 // lab.settings() (and refuse bad numbers visibly), the lock indicators, red torque bars when the handout's
-// basic test fails, and the scenario buttons.
+// basic test fails, the scenario buttons, the joint-goal sliders, the live plots and the A/B arm.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, screenshot, elementShot, pixel } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, elementShot, pixel } from './harness.mjs';
 
 const suite = labSuite();
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 const active = (page, name) => page.getAttribute(`[data-singularity="${name}"]`, 'data-active');
 
 test('each mode button switches the mode', async () => {

@@ -1,15 +1,14 @@
 // The 3D view in headless Chromium (WebGL2), driven with the mouse as a person would: dragging the goal
 // gizmo's x arrow moves the goal along x and the arm follows; dragging a rotate ring turns the goal
-// without moving it; dragging empty space orbits the camera and leaves the goal alone; the wrist-lock
-// overlay is drawn at the ready pose.
+// without moving it; a plane handle moves it in its plane; a hovered handle is highlighted; dragging empty
+// space orbits the camera and leaves the goal alone; grabbing a link pushes the arm with a spring; touch
+// orbits and pinches; the wrist-lock overlay is drawn at the ready pose.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, screenshot, pixel } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, pixel } from './harness.mjs';
 
 const suite = labSuite();
 
-/** Waits for two animation frames, so that queued input and state changes are drawn. */
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /** Presses at `from`, moves to `to` in steps (as a hand does), releases. */
 async function drag(page, from, to, steps = 12) {
