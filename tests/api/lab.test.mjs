@@ -112,10 +112,34 @@ test('every bad input throws a clear Error and leaves the state unchanged', () =
     [() => l.setSettings({ singularityBound: { neck: 1 } }), /setSettings: singularityBound field 'neck' is unknown/],
     [() => l.setSettings({ kpJoint: 500, kvJoint: -3 }), /setSettings: kvJoint\[0\] = -3 is out of range/],
     [() => new Lab({ servoRate: 5 }), /new Lab: servoRate = 5 is out of range \[250, 10000\]/],
+    [() => l.setSettings({ pushStiffness: 9000 }), /setSettings: pushStiffness = 9000 is out of range \[0, 5000\]/],
+    [() => l.setPush({ link: 0, point: [0, 0, 0], target: [0.3, 0, 0.5] }), /setPush: link = 0 is out of range \[1, 6\]/],
+    [() => l.setPush({ link: 2.5, point: [0, 0, 0], target: [0.3, 0, 0.5] }), /setPush: link .*2.5 is not a whole number 1 to 6/],
+    [() => l.setPush({ link: 3, point: [0, 0], target: [0.3, 0, 0.5] }), /setPush: point has length 2, expected 3/],
+    [() => l.setPush({ link: 3, point: [0, 0, 0], target: [0.3, NaN, 0.5] }), /setPush: target\[1\] = NaN is not a finite number/],
+    [() => l.setPush({ link: 3, point: [0, 0, 0], target: [0.3, 0, 9] }), /setPush: target\[2\] = 9 is out of range \[-3, 3\]/],
+    [() => l.setPush([3, 0, 0]), /setPush: push must be \{ link, point, target \} or null/],
   ];
   for (const [call, pattern] of cases) {
     assert.throws(call, (e) => e instanceof Error && pattern.test(e.message), `expected an Error matching ${pattern}`);
     assert.equal(JSON.stringify([l.state(), l.settings()]), before, `${pattern} changed the state`);
   }
   assert.equal(l.settings().kpJoint[0], 400, 'an invalid partial (kpJoint: 500 with kvJoint: -3) changed nothing');
+});
+
+test('setPush pulls a floating arm towards the target; null lets go', () => {
+  const l = new Lab();
+  l.setMode('float');
+  const grab = l.state().position;
+  const target = [grab[0] + 0.1, grab[1], grab[2]];
+  // Link 6 at its own origin: the wrist centre.
+  l.setPush({ link: 6, point: [0, 0, 0], target });
+  const s0 = l.state();
+  assert.equal(s0.push.link, 6);
+  assert.ok(Math.abs(s0.push.force[0] - 0.1 * l.settings().pushStiffness) < 1e-6, `force ${s0.push.force}`);
+  l.step(400);
+  const moved = l.state().position[0] - grab[0];
+  assert.ok(moved > 0.03, `the wrist moved ${moved.toFixed(3)} m towards the target`);
+  l.setPush(null);
+  assert.equal(l.state().push, null);
 });

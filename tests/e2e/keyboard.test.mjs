@@ -113,3 +113,26 @@ test('usable at 1280×800 and on a narrow window, where the panel goes below the
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
+
+test('the panel collapses to give the view the whole width, and expands again', async () => {
+  await withLab(suite.browser, suite.server.url, { width: 1280, height: 800 }, async ({ page, errors }) => {
+    const width = () => page.evaluate(() => document.getElementById('view').clientWidth);
+    const open = await width();
+    await page.click('#panel-toggle');
+    await frames(page);
+    assert.equal(await page.isHidden('#panel'), true, 'the panel is collapsed');
+    assert.equal(await page.getAttribute('#panel-toggle', 'aria-expanded'), 'false');
+    const wide = await width();
+    assert.ok(wide > open + 300, `the view widened from ${open} to ${wide} px`);
+    await frames(page);
+    const buffer = await page.evaluate(() => document.getElementById('view').width);
+    const scale = await page.evaluate(() => window.labView.view.renderScale);
+    assert.equal(buffer, Math.round(wide * scale), 'the drawing buffer follows');
+    await screenshot(page, 'layout-panel-collapsed');
+    await page.keyboard.press('p');
+    await frames(page);
+    assert.equal(await page.isVisible('#panel'), true, 'P expands it again');
+    assert.equal(await width(), open);
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});

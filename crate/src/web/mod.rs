@@ -378,6 +378,7 @@ impl View {
                 }
                 Command::ResetView => self.camera = OrbitCamera::default(),
                 Command::Help(show) => panel.help(show),
+                Command::TogglePanel => panel.toggle_panel(),
                 Command::Compare(on) => {
                     let on = on.unwrap_or(self.comparison.is_none());
                     self.comparison = on.then(|| crate::comparison::Comparison::new(lab));

@@ -33,10 +33,12 @@ pub enum Command {
     Help(Option<bool>),
     /// Switch the A/B comparison arm on (true), off (false) or over (None).
     Compare(Option<bool>),
+    /// Collapse or expand the panel (the view takes the whole width).
+    TogglePanel,
 }
 
 /// The keyboard shortcuts: the key as shown, `KeyboardEvent.key` values, and what it does.
-pub const SHORTCUTS: [(&str, &[&str], &str); 14] = [
+pub const SHORTCUTS: [(&str, &[&str], &str); 15] = [
     ("Space", &[" "], "pause / run"),
     (".", &["."], "step one servo tick (while paused)"),
     ("R", &["r", "R"], "reset to the home pose"),
@@ -48,6 +50,7 @@ pub const SHORTCUTS: [(&str, &[&str], &str); 14] = [
     ("1 – 9", &["1", "2", "3", "4", "5", "6", "7", "8", "9"], "load scenario 1 – 9"),
     ("B", &["b", "B"], "A/B: a translucent second arm with singularity handling off"),
     ("V", &["v", "V"], "reset the camera"),
+    ("P", &["p", "P"], "collapse or expand the panel"),
     ("+ / −", &["+", "=", "-"], "speed up / slow down the simulation"),
     ("?", &["?"], "show or hide this help"),
     ("Esc", &["Escape"], "close this help"),
@@ -77,6 +80,7 @@ fn command_for_key(key: &str, speed: f64) -> Option<Command> {
         "t" | "T" => Command::Mode(Mode::Track),
         "v" | "V" => Command::ResetView,
         "b" | "B" => Command::Compare(None),
+        "p" | "P" => Command::TogglePanel,
         "+" | "=" => step(true),
         "-" => step(false),
         "?" => Command::Help(None),
@@ -472,6 +476,9 @@ impl Panel {
         if let Some(button) = d.get_element_by_id("help-button") {
             self.listen(&button, "click", |_| Some(Command::Help(None)));
         }
+        if let Some(button) = d.get_element_by_id("panel-toggle") {
+            self.listen(&button, "click", |_| Some(Command::TogglePanel));
+        }
         let speed = Rc::clone(&self.speed);
         let document: Element = d.document_element().expect("document element");
         self.listen(&document, "keydown", move |e| {
@@ -490,6 +497,17 @@ impl Panel {
             e.prevent_default();
             Some(command)
         });
+    }
+
+    /// Collapses the panel (the view takes the whole width) or expands it again.
+    pub fn toggle_panel(&self) {
+        let Some(body) = self.document.body() else { return };
+        let collapsed = body.get_attribute("data-panel").as_deref() == Some("collapsed");
+        body.set_attribute("data-panel", if collapsed { "open" } else { "collapsed" }).ok();
+        if let Some(button) = self.document.get_element_by_id("panel-toggle") {
+            button.set_attribute("aria-expanded", if collapsed { "true" } else { "false" }).ok();
+            button.set_text_content(Some(if collapsed { "Hide panel" } else { "Show panel" }));
+        }
     }
 
     /// Shows, hides or toggles the keyboard help.
