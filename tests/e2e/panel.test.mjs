@@ -84,12 +84,16 @@ test('with handling off a singular preset shows red torque bars; with handling o
     await page.click('[data-preset="ready-all-three"]');
     const off = await watch(8, (n) => n > 0);
     assert.ok(off > 0, 'no torque bar turned red with handling off');
+    // The status strip over the view says so too, whatever part of the panel is scrolled into view.
+    await page.waitForFunction(() => document.querySelector('.hud-torque').dataset.over === 'true', null, { timeout: 5000 });
+    assert.match(await page.textContent('.hud-torque'), /over the limit/);
     await screenshot(page, 'panel-handling-off-red-bars');
     await page.check('[data-setting="singularityHandling"]');
     await page.click('[data-preset="ready-all-three"]');
     const on = await watch(4, () => false);
     const t = await page.evaluate(() => window.lab.state().time);
     assert.equal(on, 0, `red torque bars with handling on (watched until t = ${t.toFixed(2)} s)`);
+    assert.equal(await page.getAttribute('.hud-torque', 'data-over'), 'false', 'the status strip is not red with handling on');
     assert.ok(t > 1, `the page simulated only ${t} s while watched`);
     await screenshot(page, 'panel-handling-on');
     assert.deepEqual(errors, [], errors.join('\n'));
