@@ -13,6 +13,7 @@ try {
   });
   await page.waitForTimeout(6000);
   const stats = await page.evaluate(() => window.labView.frameStats());
+  const phases = await page.evaluate(() => window.labView.view.frameBreakdown());
   const fps = await page.evaluate(() => new Promise((done) => {
     let n = 0;
     const t0 = performance.now();
@@ -20,7 +21,8 @@ try {
     requestAnimationFrame(tick);
   }));
   console.log(`frame (headless Chromium, WebGL2/SwiftShader, arm moving): median ${stats.medianMs.toFixed(2)} ms, p95 ${stats.p95Ms.toFixed(2)} ms of main-thread time over ${stats.frames} frames; ${fps.toFixed(1)} frames/s delivered`);
-  console.log(JSON.stringify({ ...stats, fps }));
+  console.log(`  where it goes (median / p95 ms): ${Object.entries(phases).map(([k, v]) => `${k} ${v.medianMs.toFixed(2)} / ${v.p95Ms.toFixed(2)}`).join(', ')}`);
+  console.log(JSON.stringify({ ...stats, fps, phases }));
 } finally {
   await browser.close();
   server.stop();

@@ -50,6 +50,41 @@ const TRAIL_LENGTH: usize = 600;
 /// The trail records a point when the wrist has moved this far [m].
 const TRAIL_STEP: f64 = 0.002;
 
+#[wasm_bindgen]
+extern "C" {
+    /// `performance.now()` [ms].
+    #[wasm_bindgen(js_namespace = performance)]
+    fn now() -> f64;
+}
+
+/// The frame's phases, as `frameBreakdown` names them.
+const PHASES: [&str; 4] = ["sim", "panel", "scene", "render"];
+/// Frames the breakdown covers (as `frameStats`).
+const PHASE_FRAMES: usize = 240;
+
+/// Main-thread time of each phase over the last `PHASE_FRAMES` frames [ms].
+#[derive(Debug, Default)]
+struct Phases {
+    frames: VecDeque<[f64; 4]>,
+}
+
+impl Phases {
+    fn push(&mut self, times: [f64; 4]) {
+        if self.frames.len() == PHASE_FRAMES {
+            self.frames.pop_front();
+        }
+        self.frames.push_back(times);
+    }
+
+    /// Phase `k`'s median and 95th percentile [ms].
+    fn percentiles(&self, k: usize) -> (f64, f64) {
+        let mut v: Vec<f64> = self.frames.iter().map(|t| t[k]).collect();
+        v.sort_by(f64::total_cmp);
+        let at = |p: f64| v.get(((p * v.len() as f64) as usize).min(v.len().saturating_sub(1))).copied();
+        (at(0.5).unwrap_or(0.0), at(0.95).unwrap_or(0.0))
+    }
+}
+
 /// One pointer event, in canvas CSS pixels.
 #[derive(Clone, Copy, Debug)]
 enum Input {
@@ -130,6 +165,8 @@ pub struct View {
     hash_changed: Rc<Cell<bool>>,
     _hash_listener: Option<Closure<dyn FnMut()>>,
     frames: u64,
+    /// Main-thread time per phase over the last frames, for `frameBreakdown`.
+    phases: Phases,
     /// Whether the pointer hovers over a grabbable link, and the cursor shown.
     over_arm: bool,
     cursor: &'static str,
@@ -184,6 +221,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         comparison: None,
         over_arm: false,
         cursor: "",
+        phases: Phases::default(),
     })
 }
 
@@ -386,6 +424,42 @@ impl View {
                 }
             }
         }
+    }
+
+    /// Steps `lab` (and the comparison lab) by `elapsed` real seconds at the servo rate (at most
+    /// `MAX_FRAME_TIME`, times the speed; nothing while paused); returns each joint's peak torque demand
+    /// over the ticks run, so that a spike between two frames still shows on the panel's bars.
+    fn step_lab(&mut self, lab: &mut crate::lab::Lab, elapsed: f64) -> Joints {
+        let rate = lab.settings().servo_rate;
+        let real = if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
+        if !self.paused {
+            self.owed += real * self.speed;
+        }
+        let ticks = (self.owed * rate).floor();
+        self.owed -= ticks / rate;
+        // `ticks` ≤ MAX_FRAME_TIME · 4 (speed) · 10 kHz, far below the step limit.
+        // Tick by tick, keeping each joint's peak torque demand over this frame for the panel's bars, so
+        // that a spike between two frames still shows.
+        let mut ran = 0u32;
+        let mut peak = Joints::zeros();
+        for _ in 0..ticks as u32 {
+            if lab.step(1).unwrap_or(0) == 0 {
+                break;
+            }
+            ran += 1;
+            peak = peak.zip_map(lab.tau_commanded(), |p, t| if t.abs() > p.abs() { t } else { p });
+        }
+        if ran == 0 {
+            peak = *lab.tau_commanded();
+        }
+        if let Some(b) = self.comparison.as_mut() {
+            b.step(ran);
+        }
+        if elapsed > 0.0 && elapsed.is_finite() {
+            let factor = f64::from(ran) / rate / elapsed;
+            self.real_time_factor += 0.1 * (factor - self.real_time_factor);
+        }
+        peak
     }
 
     /// Keeps the page's link and the lab in step: on the first frame (and after the user edits the link)
@@ -594,6 +668,22 @@ impl View {
         self.camera.distance
     }
 
+    /// Where the frame's main-thread time goes, over the last frames: `{ sim, panel, scene, render }`, each
+    /// `{ medianMs, p95Ms }` (sim: input, commands and the ticks; panel: its DOM and the plots; scene: the
+    /// draw list; render: wgpu's prepare, encode, submit and present). For `cargo xtask bench`.
+    #[wasm_bindgen(js_name = frameBreakdown)]
+    pub fn frame_breakdown(&self) -> Object {
+        let out = Object::new();
+        for (k, name) in PHASES.into_iter().enumerate() {
+            let (median, p95) = self.phases.percentiles(k);
+            let phase = Object::new();
+            crate::api::convert::set(&phase, "medianMs", &median.into());
+            crate::api::convert::set(&phase, "p95Ms", &p95.into());
+            crate::api::convert::set(&out, name, &phase);
+        }
+        out
+    }
+
     /// The A/B comparison lab's state (singularity handling off), as `lab.state()`, or null when the
     /// comparison is off; for tests and tools.
     #[wasm_bindgen(js_name = comparisonState)]
@@ -614,6 +704,7 @@ impl View {
     /// rate (at most `MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let lab = lab.core_mut();
+        let t_start = now();
         self.size = css_size(&self.canvas);
         if let Some(panel) = self.panel.as_mut() {
             panel.measure();
@@ -626,38 +717,12 @@ impl View {
         if let Some(b) = self.comparison.as_mut() {
             b.follow(lab);
         }
-        let rate = lab.settings().servo_rate;
-        let real = if elapsed.is_finite() { elapsed.clamp(0.0, MAX_FRAME_TIME) } else { 0.0 };
-        if !self.paused {
-            self.owed += real * self.speed;
-        }
-        let ticks = (self.owed * rate).floor();
-        self.owed -= ticks / rate;
-        // `ticks` ≤ MAX_FRAME_TIME · 4 (speed) · 10 kHz, far below the step limit.
-        // Tick by tick, keeping each joint's peak torque demand over this frame for the panel's bars, so
-        // that a spike between two frames still shows.
-        let mut ran = 0u32;
-        let mut peak = Joints::zeros();
-        for _ in 0..ticks as u32 {
-            if lab.step(1).unwrap_or(0) == 0 {
-                break;
-            }
-            ran += 1;
-            peak = peak.zip_map(lab.tau_commanded(), |p, t| if t.abs() > p.abs() { t } else { p });
-        }
-        if ran == 0 {
-            peak = *lab.tau_commanded();
-        }
-        if let Some(b) = self.comparison.as_mut() {
-            b.step(ran);
-        }
-        if elapsed > 0.0 && elapsed.is_finite() {
-            let factor = f64::from(ran) / rate / elapsed;
-            self.real_time_factor += 0.1 * (factor - self.real_time_factor);
-        }
+        let peak = self.step_lab(lab, elapsed);
+        let t_sim = now();
         if let Some(panel) = self.panel.as_mut() {
             panel.update(lab, &peak, self.real_time_factor, self.comparison.as_ref().map(|b| b.lab()));
         }
+        let t_panel = now();
         let state = lab.sim_state();
         self.q = state.q;
         let kin = Kinematics::new(&self.q);
@@ -677,7 +742,11 @@ impl View {
         let overlays =
             Overlays { gizmo, ghost, comparison, push, locks: lab.locks(), trail: &self.trail_buffer };
         self.scene.build_with(&kin, &overlays);
-        self.draw()
+        let t_scene = now();
+        let drew = self.draw();
+        let t_end = now();
+        self.phases.push([t_sim - t_start, t_panel - t_sim, t_scene - t_panel, t_end - t_scene]);
+        drew
     }
 
     /// Draws the current scene again without stepping anything. Returns whether a frame was drawn.

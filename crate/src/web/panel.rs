@@ -130,7 +130,8 @@ pub struct Panel {
     /// Readout refreshes each bar stays red after its joint's demand exceeded the limit (a peak hold, so
     /// that a one-tick spike is seen).
     red_hold: [u32; 6],
-    /// Each joint's peak torque demand since the readouts were last written, and the frames since then.
+    /// Each joint's peak torque demand since the bars were last written, and which part of the readouts
+    /// the next frame writes (0 to `READOUT_EVERY` − 1).
     pending_peak: crate::math::Joints,
     frames_since_readout: u32,
     /// The live plots, when the page can draw 2D canvases.
@@ -140,10 +141,11 @@ pub struct Panel {
 
 /// How many readout refreshes a bar stays red after an exceedance (about a second).
 const RED_HOLD_REFRESHES: u32 = 8;
-/// The numeric readouts and the bars are rewritten every this many frames (about 15 times a second),
-/// which is as fast as numbers can be read; the lights and the mode buttons follow every frame. Text
-/// written every frame made the page re-lay-out and re-raster the panel each frame, which on a software
-/// rasteriser was a third of the frame's main-thread time.
+/// The numeric readouts, the bars (with the status strip), the plots and the A/B line are each rewritten
+/// every this many frames (about 15 times a second, as fast as numbers can be read), one of them per frame;
+/// the lights and the mode buttons follow every frame. Text written every frame made the page re-lay-out
+/// and re-raster the panel each frame, which on a software rasteriser was a third of the frame's
+/// main-thread time.
 const READOUT_EVERY: u32 = 4;
 
 impl core::fmt::Debug for Panel {
@@ -193,7 +195,7 @@ impl Panel {
             shown_joint_goal: None,
             red_hold: [0; 6],
             pending_peak: crate::math::Joints::zeros(),
-            frames_since_readout: READOUT_EVERY,
+            frames_since_readout: 0,
             plots: None,
             paused: false,
         };
@@ -757,24 +759,28 @@ impl Panel {
             self.pending_peak.zip_map(frame_peak, |p, t| if t.abs() > p.abs() { t } else { p });
         if let Some(plots) = self.plots.as_mut() {
             plots.push(crate::plots::Sample::of(lab, frame_peak));
-            // Halfway between two readout refreshes, to spread the DOM and canvas work over frames.
-            if self.frames_since_readout == READOUT_EVERY / 2 {
-                plots.draw();
+        }
+        // One part of the slower readouts per frame, so that no frame pays for all of them.
+        match self.frames_since_readout {
+            0 => self.write_readouts(lab, real_time_factor),
+            1 => {
+                let peak = std::mem::replace(&mut self.pending_peak, crate::math::Joints::zeros());
+                self.write_bars(lab, &peak);
+                self.write_hud(lab);
             }
+            2 => {
+                if let Some(plots) = self.plots.as_mut() {
+                    plots.draw();
+                }
+            }
+            _ => self.write_comparison(lab, comparison),
         }
-        self.frames_since_readout += 1;
-        if self.frames_since_readout >= READOUT_EVERY {
-            self.frames_since_readout = 0;
-            let peak = std::mem::replace(&mut self.pending_peak, crate::math::Joints::zeros());
-            self.write_readouts(lab, &peak, real_time_factor);
-            self.write_comparison(lab, comparison);
-            self.write_hud(lab);
-        }
+        self.frames_since_readout = (self.frames_since_readout + 1) % READOUT_EVERY;
     }
 
-    /// Writes the slower-changing part of the panel now (also used right after a command, so that a
-    /// change made in the panel shows at once).
-    fn write_readouts(&mut self, lab: &Lab, peak: &crate::math::Joints, real_time_factor: f64) {
+    /// Writes the numeric readouts: the settings controls (when the settings changed), the joint-goal
+    /// sliders, the measures, the state line and each joint's q and q̇.
+    fn write_readouts(&mut self, lab: &Lab, real_time_factor: f64) {
         if self.shown_settings != Some(*lab.settings()) {
             self.show_settings(lab.settings());
         }
@@ -822,6 +828,12 @@ impl Panel {
             q.set_text_content(Some(&format!("{:.1}", s.q[i].to_degrees())));
             dq.set_text_content(Some(&format!("{:.1}", s.dq[i].to_degrees())));
         }
+    }
+
+    /// Writes the torque bars: each joint's peak demand since they were last written, red (held for about a
+    /// second) when it exceeded the limit with the limit switch off.
+    fn write_bars(&mut self, lab: &Lab, peak: &crate::math::Joints) {
+        let settings = lab.settings();
         for (i, (bar, value)) in self.bars.iter().enumerate() {
             let ratio = peak[i].abs() / settings.torque_limits[i];
             // A transform, not a width: it changes no layout.
