@@ -55,7 +55,7 @@ test('? shows the help overlay listing the shortcuts; Esc and its button close i
     await frames(page);
     assert.equal(await page.isVisible('#help'), true, '? opens the help');
     const text = await page.textContent('#help');
-    for (const part of ['Space', 'pause', 'step', 'reset', 'goto', 'Esc']) assert.ok(text.includes(part), `help lists ${part}`);
+    for (const part of ['Space', 'pause', 'step', 'reset', 'goto', 'Esc', 'Doing the lab', 'A/B']) assert.ok(text.includes(part), `help lists ${part}`);
     await screenshot(page, 'keyboard-help');
     await page.keyboard.press('Escape');
     await frames(page);

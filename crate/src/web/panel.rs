@@ -56,6 +56,15 @@ pub const SHORTCUTS: [(&str, &[&str], &str); 15] = [
     ("Esc", &["Escape"], "close this help"),
 ];
 
+/// The lab in a few steps, for the help overlay.
+const LAB_STEPS: [&str; 5] = [
+    "Pick a scenario (a button under Scenarios, or 1 – 9): the arm starts at a singular pose in goto mode.",
+    "Watch it with singularity handling on: the lock lights, the escape, the torque bars staying green.",
+    "Untick Singularity handling and load it again: with the torque limit off, the bars and the status      strip turn red when the plain law asks for more torque than the motors have.",
+    "Tick A/B to run both at once: the red translucent arm is the one without handling.",
+    "Change gains, bounds or velocity limits under Settings; the address bar keeps a link to what you see.",
+];
+
 /// The speeds the + and − keys step through (simulated seconds per real second).
 const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0];
 
@@ -473,6 +482,12 @@ impl Panel {
             append(&table, &row);
         }
         append(&help, &table);
+        append(&help, &element(&d, "h2", "", "Doing the lab"));
+        let steps = element(&d, "ol", "steps", "");
+        for step in LAB_STEPS {
+            append(&steps, &element(&d, "li", "", step));
+        }
+        append(&help, &steps);
         let close = element(&d, "button", "", "Close");
         close.set_attribute("type", "button").ok();
         close.set_attribute("data-action", "close-help").ok();
