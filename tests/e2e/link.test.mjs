@@ -43,6 +43,8 @@ test('the URL hash restores settings, mode, preset and goal after a reload', asy
 test('a malformed hash falls back to the defaults with a visible notice, never injected as HTML', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     const bad = '#kpOp=abc&mode=fly&vMax=0.3&servoRate=99999&' + encodeURIComponent('<img src=x onerror=window.pwned=1>') + '=1';
+    // Opened as a shared link is: a fresh load (not a hash change on the open page).
+    await page.goto('about:blank');
     await page.goto(suite.server.url + bad);
     await ready(page);
     await frames(page);
@@ -62,6 +64,10 @@ test('a malformed hash falls back to the defaults with a visible notice, never i
     // The link now holds what the lab runs with, and the bad parts are gone.
     await page.waitForFunction(() => !location.hash.includes('abc'));
     assert.ok((await page.evaluate(() => location.hash)).includes('vMax=0.3'));
+    // Editing the hash of the open page applies it too.
+    await page.evaluate(() => { location.hash = '#mode=goto&vMax=0.4'; });
+    await page.waitForFunction(() => window.lab.settings().vMax === 0.4 && window.lab.state().mode === 'goto', null, { timeout: 5000 });
+    assert.equal(await page.isHidden('#notice'), true, 'a clean hash shows no notice');
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
