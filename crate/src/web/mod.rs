@@ -6,14 +6,12 @@ use crate::api::lab::JsLab;
 use crate::camera::{OrbitCamera, Ray};
 use crate::control::Pose;
 use crate::control::modes::Mode;
-use crate::gizmo::{Drag, Gizmo, Handle};
-use crate::lab::GOAL_POSITION_RANGE;
+use crate::gizmo::{Gizmo, Handle};
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
 use crate::model::workspace::reachable;
 use crate::plots::is_joint_mode;
-use crate::push::Push;
 use crate::render::gpu::Gpu;
 use crate::render::scene_renderer::SceneRenderer;
 use crate::scene::{ArmSolids, GizmoView, Overlays, Scene};
@@ -25,10 +23,15 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+mod input;
+mod link;
 pub mod panel;
+mod phases;
 pub mod plots;
 
+use input::{Gesture, Input, Pointer};
 use panel::{Command, Panel};
+use phases::{PHASES, Phases};
 
 /// Sends Rust panics to the browser console (once).
 fn install_panic_hook() {
@@ -55,73 +58,6 @@ extern "C" {
     /// `performance.now()` [ms].
     #[wasm_bindgen(js_namespace = performance)]
     fn now() -> f64;
-}
-
-/// The frame's phases, as `frameBreakdown` names them.
-const PHASES: [&str; 4] = ["sim", "panel", "scene", "render"];
-/// Frames the breakdown covers (as `frameStats`).
-const PHASE_FRAMES: usize = 240;
-
-/// Main-thread time of each phase over the last `PHASE_FRAMES` frames [ms].
-#[derive(Debug, Default)]
-struct Phases {
-    frames: VecDeque<[f64; 4]>,
-}
-
-impl Phases {
-    fn push(&mut self, times: [f64; 4]) {
-        if self.frames.len() == PHASE_FRAMES {
-            self.frames.pop_front();
-        }
-        self.frames.push_back(times);
-    }
-
-    /// Phase `k`'s median and 95th percentile [ms].
-    fn percentiles(&self, k: usize) -> (f64, f64) {
-        let mut v: Vec<f64> = self.frames.iter().map(|t| t[k]).collect();
-        v.sort_by(f64::total_cmp);
-        let at = |p: f64| v.get(((p * v.len() as f64) as usize).min(v.len().saturating_sub(1))).copied();
-        (at(0.5).unwrap_or(0.0), at(0.95).unwrap_or(0.0))
-    }
-}
-
-/// One pointer event, in canvas CSS pixels.
-#[derive(Clone, Copy, Debug)]
-enum Input {
-    Down { id: i32, x: f64, y: f64, button: i16, shift: bool },
-    Move { id: i32, x: f64, y: f64 },
-    Up { id: i32 },
-    Wheel { delta: f64 },
-    ResetView,
-}
-
-/// What the pointers are doing.
-#[derive(Clone, Copy, Debug)]
-enum Gesture {
-    Idle,
-    Orbit,
-    Pan,
-    Drag(Drag),
-    /// Pushing the arm: the grabbed link and point (in its frame), and the camera-facing plane through
-    /// the grab point in which the pointer moves the spring's end.
-    Push {
-        link: usize,
-        point: Vec3,
-        plane_point: Vec3,
-        plane_normal: Vec3,
-    },
-    Pinch {
-        start_gap: f64,
-        start_distance: f64,
-    },
-}
-
-/// A pointer that is down.
-#[derive(Clone, Copy, Debug)]
-struct Pointer {
-    id: i32,
-    x: f64,
-    y: f64,
 }
 
 /// The 3D view on one canvas: GPU context, renderer, camera, input state and the scene it draws.
@@ -262,122 +198,6 @@ impl View {
         Gizmo::new(self.goal.position, self.camera.eye())
     }
 
-    fn apply_inputs(&mut self, lab: &mut crate::lab::Lab) {
-        let inputs = std::mem::take(&mut self.inputs);
-        for input in &inputs {
-            self.apply(*input, lab);
-        }
-        self.inputs = inputs;
-        self.inputs.clear();
-    }
-
-    fn apply(&mut self, input: Input, lab: &mut crate::lab::Lab) {
-        match input {
-            Input::Down { id, x, y, button, shift } => {
-                self.pointers.retain(|p| p.id != id);
-                self.pointers.push(Pointer { id, x, y });
-                if self.pointers.len() == 2 {
-                    let gap = self.pointer_gap();
-                    self.gesture =
-                        Gesture::Pinch { start_gap: gap.max(1.0), start_distance: self.camera.distance };
-                    return;
-                }
-                let handle = if self.gizmo_shown && button == 0 && !shift {
-                    self.gizmo().pick(&self.ray(x, y))
-                } else {
-                    None
-                };
-                let ray = self.ray(x, y);
-                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &ray)) {
-                    Some(drag) => Gesture::Drag(drag),
-                    None if button == 2 || shift => Gesture::Pan,
-                    // A link under the pointer is grabbed with the push spring; empty space orbits.
-                    None => match (button == 0).then(|| self.arm_under(&ray)).flatten() {
-                        Some((link, hit)) => {
-                            let kin = Kinematics::new(&self.q);
-                            let point = kin.base_from_link[link - 1].inverse_apply(&hit);
-                            let push = Push { link, point, target: hit };
-                            lab.set_push(Some(push));
-                            Gesture::Push { link, point, plane_point: hit, plane_normal: -ray.direction }
-                        }
-                        None => Gesture::Orbit,
-                    },
-                };
-                self.set_cursor();
-            }
-            Input::Move { id, x, y } => {
-                let Some(index) = self.pointers.iter().position(|p| p.id == id) else {
-                    // A hover: highlight the handle under the pointer; show whether a link can be grabbed.
-                    let ray = self.ray(x, y);
-                    self.hovered = if self.gizmo_shown { self.gizmo().pick(&ray) } else { None };
-                    self.over_arm = self.hovered.is_none() && self.arm_under(&ray).is_some();
-                    self.set_cursor();
-                    return;
-                };
-                let (dx, dy) = (x - self.pointers[index].x, y - self.pointers[index].y);
-                self.pointers[index] = Pointer { id, x, y };
-                match self.gesture {
-                    Gesture::Orbit => self.camera.orbit(dx, dy),
-                    Gesture::Pan => self.camera.pan(dx, dy, self.css_size().1),
-                    Gesture::Drag(drag) => {
-                        // A goal outside the accepted box is refused; the goal stays where it was.
-                        if let Some(goal) = drag.update(&self.ray(x, y))
-                            && lab.set_goal_pose(goal).is_ok()
-                        {
-                            self.goal = goal;
-                        }
-                        self.hovered = Some(drag.handle);
-                    }
-                    Gesture::Push { link, point, plane_point, plane_normal } => {
-                        let ray = self.ray(x, y);
-                        let along = ray.direction.dot(&plane_normal);
-                        if along.abs() > 1e-9 {
-                            let target = ray.at((plane_point - ray.origin).dot(&plane_normal) / along);
-                            if let Ok(push) = Push::new(link as f64, point, target, GOAL_POSITION_RANGE) {
-                                lab.set_push(Some(push));
-                            }
-                        }
-                    }
-                    Gesture::Pinch { start_gap, start_distance } => {
-                        self.camera.distance = start_distance;
-                        self.camera.zoom(start_gap / self.pointer_gap().max(1.0));
-                    }
-                    Gesture::Idle => {}
-                }
-            }
-            Input::Up { id } => {
-                self.pointers.retain(|p| p.id != id);
-                if matches!(self.gesture, Gesture::Push { .. }) {
-                    lab.set_push(None);
-                }
-                self.gesture = Gesture::Idle;
-                self.set_cursor();
-            }
-            Input::Wheel { delta } => self.camera.zoom((delta * 0.001).exp()),
-            Input::ResetView => self.camera = OrbitCamera::default(),
-        }
-    }
-
-    /// The link under `ray` (1 to 6) and the point hit, in the base frame.
-    fn arm_under(&self, ray: &Ray) -> Option<(usize, Vec3)> {
-        ArmSolids::new(&Kinematics::new(&self.q)).pick(ray).map(|(link, hit, _)| (link, hit))
-    }
-
-    /// The canvas cursor: a hand over a grabbable link, closed while pushing; a pointer over a gizmo handle.
-    fn set_cursor(&mut self) {
-        let cursor = match self.gesture {
-            Gesture::Push { .. } => "grabbing",
-            Gesture::Drag(_) => "move",
-            _ if self.hovered.is_some() => "pointer",
-            _ if self.over_arm => "grab",
-            _ => "",
-        };
-        if cursor != self.cursor {
-            self.canvas.style().set_property("cursor", cursor).ok();
-            self.cursor = cursor;
-        }
-    }
-
     /// Takes the goal, and whether the gizmo shows (not in joint-space modes), from the lab.
     fn follow(&mut self, lab: &crate::lab::Lab) {
         self.goal = *lab.goal();
@@ -460,44 +280,6 @@ impl View {
             self.real_time_factor += 0.1 * (factor - self.real_time_factor);
         }
         peak
-    }
-
-    /// Keeps the page's link and the lab in step: on the first frame (and after the user edits the link)
-    /// the hash is applied to the lab, with a notice naming whatever in it was not used; every few frames
-    /// the lab's state is written back to the hash (replacing the history entry, so Back still leaves).
-    fn sync_link(&mut self, lab: &mut crate::lab::Lab) {
-        let Some(window) = web_sys::window() else { return };
-        let location_hash = window.location().hash().unwrap_or_default();
-        let edited = self.hash_changed.replace(false)
-            && self.hash.as_deref().is_none_or(|h| location_hash.trim_start_matches('#') != h);
-        if self.hash.is_none() || edited {
-            let text = location_hash.trim_start_matches('#');
-            if !text.is_empty() {
-                let (shared, problems) = crate::share::decode(text);
-                crate::share::apply(lab, &shared);
-                if let Some(panel) = self.panel.as_mut() {
-                    panel.notice(&problems);
-                }
-            }
-            self.hash = Some(text.to_owned());
-        }
-        self.frames += 1;
-        if self.frames.is_multiple_of(4) {
-            let hash = crate::share::encode(lab);
-            if self.hash.as_deref() != Some(hash.as_str()) {
-                if let Ok(history) = window.history() {
-                    history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{hash}"))).ok();
-                }
-                self.hash = Some(hash);
-            }
-        }
-    }
-
-    fn pointer_gap(&self) -> f64 {
-        match self.pointers.as_slice() {
-            [a, b, ..] => (a.x - b.x).hypot(a.y - b.y),
-            _ => 0.0,
-        }
     }
 
     fn update_trail(&mut self, time: f64, wrist: Vec3) {

@@ -6,12 +6,16 @@ use crate::control::modes::Mode;
 use crate::lab::Lab;
 use crate::model::puma560::{Q_MAX, Q_MIN};
 use crate::model::singularity::SingularityFunctions;
-use crate::settings::{Access, FIELDS, Field, Settings};
+use crate::settings::{Field, Settings};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Document, Element, HtmlElement, HtmlInputElement};
+
+mod hud;
+mod keys;
+mod settings_form;
 
 /// What a panel control asks for.
 #[derive(Clone, Debug)]
@@ -36,74 +40,6 @@ pub enum Command {
     /// Collapse or expand the panel (the view takes the whole width).
     TogglePanel,
 }
-
-/// The keyboard shortcuts: the key as shown, `KeyboardEvent.key` values, and what it does.
-pub const SHORTCUTS: [(&str, &[&str], &str); 15] = [
-    ("Space", &[" "], "pause / run"),
-    (".", &["."], "step one servo tick (while paused)"),
-    ("R", &["r", "R"], "reset to the home pose"),
-    ("F", &["f", "F"], "float mode"),
-    ("H", &["h", "H"], "hold mode (hold the current pose)"),
-    ("J", &["j", "J"], "jgoto mode (joint goal)"),
-    ("G", &["g", "G"], "goto mode (operational-space goal)"),
-    ("T", &["t", "T"], "track mode (trajectory to the goal)"),
-    ("1 – 9", &["1", "2", "3", "4", "5", "6", "7", "8", "9"], "load scenario 1 – 9"),
-    ("B", &["b", "B"], "A/B: a translucent second arm with singularity handling off"),
-    ("V", &["v", "V"], "reset the camera"),
-    ("P", &["p", "P"], "collapse or expand the panel"),
-    ("+ / −", &["+", "=", "-"], "speed up / slow down the simulation"),
-    ("?", &["?"], "show or hide this help"),
-    ("Esc", &["Escape"], "close this help"),
-];
-
-/// The lab in a few steps, for the help overlay.
-const LAB_STEPS: [&str; 5] = [
-    "Pick a scenario (a button under Scenarios, or 1 – 9): the arm starts at a singular pose in goto mode.",
-    "Watch it with singularity handling on: the lock lights, the escape, the torque bars staying green.",
-    "Untick Singularity handling and load it again: with the torque limit off, the bars and the status      strip turn red when the plain law asks for more torque than the motors have.",
-    "Tick A/B to run both at once: the red translucent arm is the one without handling.",
-    "Change gains, bounds or velocity limits under Settings; the address bar keeps a link to what you see.",
-];
-
-/// The speeds the + and − keys step through (simulated seconds per real second).
-const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0];
-
-/// What key `key` asks for, with the speed now `speed`.
-fn command_for_key(key: &str, speed: f64) -> Option<Command> {
-    let step = |up: bool| {
-        let next = if up {
-            SPEEDS.iter().copied().find(|s| *s > speed + 1e-9).unwrap_or(speed)
-        } else {
-            SPEEDS.iter().rev().copied().find(|s| *s < speed - 1e-9).unwrap_or(speed)
-        };
-        Command::Speed(next)
-    };
-    Some(match key {
-        " " => Command::TogglePause,
-        "." => Command::Step,
-        "r" | "R" => Command::Reset,
-        "f" | "F" => Command::Mode(Mode::Float),
-        "h" | "H" => Command::Mode(Mode::Hold),
-        "j" | "J" => Command::Mode(Mode::JGoto),
-        "g" | "G" => Command::Mode(Mode::Goto),
-        "t" | "T" => Command::Mode(Mode::Track),
-        "v" | "V" => Command::ResetView,
-        "b" | "B" => Command::Compare(None),
-        "p" | "P" => Command::TogglePanel,
-        "+" | "=" => step(true),
-        "-" => step(false),
-        "?" => Command::Help(None),
-        "Escape" => Command::Help(Some(false)),
-        digit => {
-            let n: usize = digit.parse().ok().filter(|n| (1..=9).contains(n))?;
-            Command::Preset(crate::presets::presets().get(n - 1)?.name)
-        }
-    })
-}
-
-/// How the per-entry fields of a six-vector setting are named: per joint, or per operational-space axis.
-const JOINTS: (&str, [&str; 6]) = ("joint", ["1", "2", "3", "4", "5", "6"]);
-const OP_AXES: (&str, [&str; 6]) = ("axis", ["x", "y", "z", "rx", "ry", "rz"]);
 
 /// The panel: its elements and the listeners that keep them alive.
 pub struct Panel {
@@ -390,212 +326,7 @@ impl Panel {
         append(&presets, &readout);
         self.compare = Some((compare, readout));
 
-        // Settings, from the settings table: a checkbox per switch, a number field per number, and for a
-        // six-vector one field that sets all six plus, folded away, one per joint (or axis).
-        let settings = self.section(root, "Settings");
-        let defaults = Settings::default();
-        for f in &FIELDS {
-            match f.access {
-                Access::Flag(get, _) => {
-                    let wrapper = element(&d, "label", "flag", "");
-                    let input: HtmlInputElement =
-                        d.create_element("input").expect("input").dyn_into().expect("input");
-                    input.set_type("checkbox");
-                    input.set_checked(get(&defaults));
-                    input.set_attribute("data-setting", f.name).ok();
-                    append(&wrapper, &input);
-                    append(&wrapper, &element(&d, "span", "", f.label));
-                    append(&settings, &wrapper);
-                    self.listen(&input, "change", move |e| {
-                        let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-                        Some(Command::Flag(f, input.checked()))
-                    });
-                }
-                Access::Number(get, _) => {
-                    let (row, input) = self.number_input(f.name, f.label, f.unit, f.range, get(&defaults));
-                    input.set_attribute("data-setting", f.name).ok();
-                    append(&settings, &row);
-                    self.listen_number(&input, f, None);
-                }
-                Access::Six(get, _) => {
-                    let (row, input) = self.number_input(f.name, f.label, f.unit, f.range, get(&defaults)[0]);
-                    input.set_attribute("title", "Sets all six; open “per joint” to set one").ok();
-                    input.set_attribute("data-setting", f.name).ok();
-                    append(&settings, &row);
-                    self.listen_number(&input, f, None);
-                    let details = element(&d, "details", "per-joint", "");
-                    let axes = if f.name.ends_with("Op") { OP_AXES } else { JOINTS };
-                    append(&details, &element(&d, "summary", "", &format!("{} per {}", f.label, axes.0)));
-                    let grid = element(&d, "div", "six", "");
-                    for (i, axis) in axes.1.iter().enumerate() {
-                        let cell = element(&d, "label", "", "");
-                        append(&cell, &element(&d, "span", "unit", axis));
-                        let input = d.create_element("input").expect("input");
-                        input.set_attribute("type", "number").ok();
-                        input.set_attribute("step", "any").ok();
-                        input.set_attribute("min", &f.range.0.to_string()).ok();
-                        input.set_attribute("max", &f.range.1.to_string()).ok();
-                        input.set_attribute("value", &get(&defaults)[i].to_string()).ok();
-                        let name = format!("{}.{}", f.name, i + 1);
-                        input.set_attribute("data-setting", &name).ok();
-                        input
-                            .set_attribute(
-                                "aria-label",
-                                &format!(
-                                    "{}, {} {axis} [{}], {} to {}",
-                                    f.label, axes.0, f.unit, f.range.0, f.range.1
-                                ),
-                            )
-                            .ok();
-                        append(&cell, &input);
-                        append(&grid, &cell);
-                        self.listen_number(&input, f, Some(i));
-                    }
-                    append(&details, &grid);
-                    append(&settings, &details);
-                }
-            }
-        }
-    }
-
-    /// The keyboard shortcuts (on the document, ignored while typing in a field or with a modifier held)
-    /// and the help overlay that lists them.
-    fn build_keyboard(&mut self) {
-        let d = self.document.clone();
-        let Some(body) = d.body() else { return };
-        let help = element(&d, "div", "help", "");
-        help.set_id("help");
-        help.set_attribute("role", "dialog").ok();
-        help.set_attribute("aria-modal", "false").ok();
-        help.set_attribute("aria-labelledby", "help-title").ok();
-        help.set_attribute("hidden", "").ok();
-        let title = element(&d, "h2", "", "Keyboard shortcuts");
-        title.set_id("help-title");
-        append(&help, &title);
-        let table = element(&d, "table", "", "");
-        for (key, _, what) in SHORTCUTS {
-            let row = element(&d, "tr", "", "");
-            let k = element(&d, "td", "", "");
-            append(&k, &element(&d, "kbd", "", key));
-            append(&row, &k);
-            append(&row, &element(&d, "td", "", what));
-            append(&table, &row);
-        }
-        append(&help, &table);
-        append(&help, &element(&d, "h2", "", "Doing the lab"));
-        let steps = element(&d, "ol", "steps", "");
-        for step in LAB_STEPS {
-            append(&steps, &element(&d, "li", "", step));
-        }
-        append(&help, &steps);
-        let close = element(&d, "button", "", "Close");
-        close.set_attribute("type", "button").ok();
-        close.set_attribute("data-action", "close-help").ok();
-        append(&help, &close);
-        self.listen(&close, "click", |_| Some(Command::Help(Some(false))));
-        body.append_child(&help).ok();
-        self.help = Some(help);
-        if let Some(button) = d.get_element_by_id("help-button") {
-            self.listen(&button, "click", |_| Some(Command::Help(None)));
-        }
-        if let Some(button) = d.get_element_by_id("panel-toggle") {
-            self.listen(&button, "click", |_| Some(Command::TogglePanel));
-        }
-        let speed = Rc::clone(&self.speed);
-        let document: Element = d.document_element().expect("document element");
-        self.listen(&document, "keydown", move |e| {
-            let e: &web_sys::KeyboardEvent = e.dyn_ref()?;
-            if e.ctrl_key() || e.meta_key() || e.alt_key() || (e.repeat() && e.key() != ".") {
-                return None;
-            }
-            let typing = e.target().and_then(|t| t.dyn_into::<Element>().ok()).is_some_and(|t| {
-                matches!(t.tag_name().as_str(), "INPUT" | "TEXTAREA" | "SELECT")
-                    || t.has_attribute("contenteditable")
-            });
-            if typing {
-                return None;
-            }
-            let command = command_for_key(&e.key(), speed.get())?;
-            e.prevent_default();
-            Some(command)
-        });
-    }
-
-    /// The status strip over the view (in `.stage`, when the page has one).
-    fn build_hud(&mut self) {
-        let d = self.document.clone();
-        let Ok(Some(stage)) = d.query_selector(".stage") else { return };
-        let hud = element(&d, "div", "hud", "");
-        hud.set_id("hud");
-        hud.set_attribute("aria-hidden", "true").ok(); // the panel says the same to screen readers
-        let line = element(&d, "div", "hud-line", "");
-        append(&hud, &line);
-        let chips: Vec<Element> = ["head", "elbow", "wrist"]
-            .iter()
-            .map(|name| {
-                let chip = element(&d, "span", "chip", name);
-                chip.set_attribute("data-lock", name).ok();
-                chip.set_attribute("data-active", "false").ok();
-                append(&hud, &chip);
-                chip
-            })
-            .collect();
-        let torque = element(&d, "div", "hud-torque", "");
-        torque.set_attribute("data-over", "false").ok();
-        append(&hud, &torque);
-        stage.append_child(&hud).ok();
-        self.hud = Some((line, chips, torque));
-    }
-
-    /// Writes the status strip.
-    fn write_hud(&self, lab: &Lab) {
-        let Some((line, chips, torque)) = &self.hud else { return };
-        let s = lab.state();
-        line.set_text_content(Some(&format!(
-            "{} · t {:.2} s{}",
-            s.mode.name(),
-            s.time,
-            if self.paused { " · paused" } else { "" }
-        )));
-        let locks = [s.singularities.head, s.singularities.elbow, s.singularities.wrist];
-        for (chip, on) in chips.iter().zip(locks) {
-            chip.set_attribute("data-active", if on { "true" } else { "false" }).ok();
-        }
-        let over = s.torque_ratio_peak > 1.0;
-        let limited = lab.settings().torque_limit;
-        torque.set_attribute("data-over", if over && !limited { "true" } else { "false" }).ok();
-        torque.set_text_content(Some(&format!(
-            "peak |τ|/limit {:.2}{}",
-            s.torque_ratio_peak,
-            match (over, limited) {
-                (true, false) => " · over the limit: the basic test fails",
-                (true, true) => " · clamped by the torque limit",
-                _ => "",
-            }
-        )));
-    }
-
-    /// Collapses the panel (the view takes the whole width) or expands it again.
-    pub fn toggle_panel(&self) {
-        let Some(body) = self.document.body() else { return };
-        let collapsed = body.get_attribute("data-panel").as_deref() == Some("collapsed");
-        body.set_attribute("data-panel", if collapsed { "open" } else { "collapsed" }).ok();
-        if let Some(button) = self.document.get_element_by_id("panel-toggle") {
-            button.set_attribute("aria-expanded", if collapsed { "true" } else { "false" }).ok();
-            button.set_text_content(Some(if collapsed { "Hide panel" } else { "Show panel" }));
-        }
-    }
-
-    /// Shows, hides or toggles the keyboard help.
-    pub fn help(&self, show: Option<bool>) {
-        if let Some(help) = &self.help {
-            let show = show.unwrap_or_else(|| help.has_attribute("hidden"));
-            if show {
-                help.remove_attribute("hidden").ok()
-            } else {
-                help.set_attribute("hidden", "").ok()
-            };
-        }
+        self.build_settings(root);
     }
 
     /// Shows whether the A/B comparison is on (the key and the checkbox both switch it).
@@ -630,13 +361,6 @@ impl Panel {
         }
     }
 
-    fn listen_number(&mut self, input: &Element, f: &'static Field, index: Option<usize>) {
-        self.listen(input, "change", move |e| {
-            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-            Some(Command::Number(f, index, input.value()))
-        });
-    }
-
     /// A labelled number input with its unit and range shown, and a place for a refusal's reason.
     fn number_input(
         &self,
@@ -669,79 +393,6 @@ impl Panel {
     /// The commands queued since the last frame.
     pub fn take_commands(&mut self) -> Vec<Command> {
         std::mem::take(&mut *self.commands.borrow_mut())
-    }
-
-    fn reason(&self, name: &str, text: &str) {
-        if let Ok(Some(e)) = self.document.query_selector(&format!("[data-reason=\"{name}\"]")) {
-            e.set_text_content(Some(text));
-        }
-    }
-
-    /// Applies a numeric setting typed into the panel (joint `index` of a six-vector, or all of it): refused
-    /// with a visible reason (and the old value put back) when it is not a number or out of range.
-    pub fn apply_number(&mut self, lab: &mut Lab, f: &'static Field, index: Option<usize>, text: &str) {
-        let mut next = *lab.settings();
-        let result = match text.trim().parse::<f64>() {
-            Ok(x) if x.is_finite() => {
-                match (f.access, index) {
-                    (Access::Number(_, set), _) => *set(&mut next) = x,
-                    (Access::Six(_, set), Some(i)) => set(&mut next)[i] = x,
-                    (Access::Six(_, set), None) => set(&mut next).fill(x),
-                    (Access::Flag(..), _) => return,
-                }
-                lab.set_settings(next).map_err(|e| e.to_string())
-            }
-            _ => Err(format!("'{text}' is not a number")),
-        };
-        self.reason(f.name, result.as_ref().err().map_or("", String::as_str));
-        // Show what the lab now has (the old value after a refusal; all six after a per-joint change).
-        self.show_settings(lab.settings());
-    }
-
-    /// Applies a boolean setting.
-    pub fn apply_flag(&mut self, lab: &mut Lab, f: &'static Field, value: bool) {
-        if let Access::Flag(_, set) = f.access {
-            let mut next = *lab.settings();
-            *set(&mut next) = value;
-            let _ = lab.set_settings(next);
-        }
-        self.show_settings(lab.settings());
-    }
-
-    /// Puts `settings` into every settings control (after a change from the panel, a script or a link).
-    fn show_settings(&mut self, settings: &Settings) {
-        self.shown_settings = Some(*settings);
-        let input = |name: &str| -> Option<HtmlInputElement> {
-            self.document.query_selector(&format!("[data-setting=\"{name}\"]")).ok()??.dyn_into().ok()
-        };
-        for f in &FIELDS {
-            match f.access {
-                Access::Flag(get, _) => {
-                    if let Some(i) = input(f.name) {
-                        i.set_checked(get(settings));
-                    }
-                }
-                Access::Number(get, _) => {
-                    if let Some(i) = input(f.name) {
-                        i.set_value(&get(settings).to_string());
-                    }
-                }
-                Access::Six(get, _) => {
-                    let v = get(settings);
-                    if let Some(i) = input(f.name) {
-                        // One value when all six agree; empty (with a hint) when they differ.
-                        let same = v.iter().all(|x| *x == v[0]);
-                        i.set_value(&if same { v[0].to_string() } else { String::new() });
-                        i.set_placeholder(if same { "" } else { "per joint" });
-                    }
-                    for (k, x) in v.iter().enumerate() {
-                        if let Some(i) = input(&format!("{}.{}", f.name, k + 1)) {
-                            i.set_value(&x.to_string());
-                        }
-                    }
-                }
-            }
-        }
     }
 
     /// Shows the lab's state: every frame the mode buttons and the lock lights (each only when it changed);
