@@ -3,7 +3,6 @@
 //! singular value of J with the periods in which each lock was on. Pure: the page draws it, tests read it.
 
 use crate::control::Pose;
-use crate::control::modes::Mode;
 use crate::control::orientation::orientation_error;
 use crate::lab::Lab;
 use crate::math::Joints;
@@ -32,11 +31,6 @@ pub struct Sample {
     pub locks: [bool; 3],
 }
 
-/// Whether `mode`'s goal is the joint goal.
-pub fn is_joint_mode(mode: Mode) -> bool {
-    matches!(mode, Mode::NjHold | Mode::JHold | Mode::NjGoto | Mode::JGoto)
-}
-
 /// The smallest singular value of J at `kin`.
 pub fn sigma_min(kin: &Kinematics) -> f64 {
     kin.jacobian().singular_values().min()
@@ -47,7 +41,7 @@ impl Sample {
     pub fn of(lab: &Lab, peak: &Joints) -> Self {
         let state = lab.sim_state();
         let kin = Kinematics::new(&state.q);
-        let goal = if is_joint_mode(lab.mode()) {
+        let goal = if lab.mode().is_joint_space() {
             Pose::of(&Kinematics::new(lab.joint_goal()))
         } else {
             *lab.goal()

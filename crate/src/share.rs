@@ -62,11 +62,9 @@ pub fn encode(lab: &Lab) -> String {
     }
     // The goal of the goto modes (hold modes hold where they were switched on; float has none).
     let mode = lab.mode();
-    if matches!(mode, Mode::NjGoto | Mode::JGoto) {
+    if mode.seeks_joint_goal() {
         parts.push(format!("jointGoal={}", list(lab.joint_goal().iter().copied())));
-    } else if matches!(mode, Mode::NGoto | Mode::Goto | Mode::Track)
-        && preset.is_none_or(|p| !is_close(&p.goal, lab.goal()))
-    {
+    } else if mode.seeks_goal() && preset.is_none_or(|p| !is_close(&p.goal, lab.goal())) {
         let g = lab.goal();
         parts.push(format!("goal={}", list(g.position.iter().copied())));
         let q = g.orientation.quaternion();

@@ -72,6 +72,21 @@ impl Mode {
         Mode::ALL.into_iter().find(|m| m.name() == name)
     }
 
+    /// Whether the mode controls the joints directly (the holds and gotos of joint space).
+    pub fn is_joint_space(self) -> bool {
+        matches!(self, Mode::NjHold | Mode::JHold | Mode::NjGoto | Mode::JGoto)
+    }
+
+    /// Whether the mode drives the arm to the joint goal (`njgoto`, `jgoto`).
+    pub fn seeks_joint_goal(self) -> bool {
+        matches!(self, Mode::NjGoto | Mode::JGoto)
+    }
+
+    /// Whether the mode drives the wrist to the operational-space goal (`ngoto`, `goto`, `track`).
+    pub fn seeks_goal(self) -> bool {
+        matches!(self, Mode::NGoto | Mode::Goto | Mode::Track)
+    }
+
     /// All names, comma-separated, for error messages.
     pub fn names() -> String {
         Mode::ALL.map(Mode::name).join(", ")

@@ -5,13 +5,11 @@
 use crate::api::lab::JsLab;
 use crate::camera::{OrbitCamera, Ray};
 use crate::control::Pose;
-use crate::control::modes::Mode;
 use crate::gizmo::{Gizmo, Handle};
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
 use crate::model::workspace::reachable;
-use crate::plots::is_joint_mode;
 use crate::render::gpu::Gpu;
 use crate::render::scene_renderer::SceneRenderer;
 use crate::scene::{ArmSolids, GizmoView, Overlays, Scene};
@@ -201,7 +199,7 @@ impl View {
     /// Takes the goal, and whether the gizmo shows (not in joint-space modes), from the lab.
     fn follow(&mut self, lab: &crate::lab::Lab) {
         self.goal = *lab.goal();
-        self.gizmo_shown = !is_joint_mode(lab.mode());
+        self.gizmo_shown = !lab.mode().is_joint_space();
     }
 
     /// Applies what the panel's controls asked for since the last frame.
@@ -518,7 +516,7 @@ impl View {
             hovered: self.hovered,
             reachable: reachable(&self.goal.position),
         });
-        let ghost = matches!(lab.mode(), Mode::NjGoto | Mode::JGoto).then(|| *lab.joint_goal());
+        let ghost = lab.mode().seeks_joint_goal().then(|| *lab.joint_goal());
         let comparison = self.comparison.as_ref().map(|b| b.lab().sim_state().q);
         let push = lab.push().map(|p| (p.point_in_base(&kin), p.target));
         let overlays =
