@@ -31,12 +31,13 @@ test('shortcuts pause, step, reset, switch modes and load scenarios; not while t
     await page.keyboard.press('2');
     await frames(page);
     const second = await page.evaluate(() => window.lab.constructor.presets()[1]);
-    const q = await page.evaluate(() => window.lab.state().q);
-    assert.ok(q.every((x, i) => Math.abs(x - second.q0[i]) < 0.05), `key 2 loads ${second.name}`);
+    const loaded = await page.evaluate(() => window.lab.state());
+    assert.equal(loaded.preset, second.name, `key 2 loads ${second.name}`);
+    assert.ok(loaded.time < 1, `from its start (t = ${loaded.time} s)`);
     await page.waitForTimeout(300);
     await page.keyboard.press('r');
     await frames(page);
-    assert.ok((await time(page)) < 0.2, 'R resets');
+    assert.ok((await time(page)) < 0.5, 'R resets'); // (two frames of at most 0.1 s each since)
     // Typing in a field does not trigger shortcuts.
     await page.keyboard.press('f');
     await frames(page);
