@@ -68,6 +68,35 @@ pub struct Lab {
     push: Option<Push>,
 }
 
+/// Checks a goal position against the accepted box (`arg` names it in the error).
+pub fn check_goal_position(arg: &'static str, p: &Vec3) -> Result<(), InputError> {
+    for i in 0..3 {
+        check_range(arg, Some(i), p[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
+    }
+    Ok(())
+}
+
+/// Checks a joint goal against ±`JOINT_GOAL_RANGE` (`arg` names it in the error).
+pub fn check_joint_goal(arg: &'static str, q: &Joints) -> Result<(), InputError> {
+    for i in 0..6 {
+        check_range(arg, Some(i), q[i], -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)?;
+    }
+    Ok(())
+}
+
+/// The rotation of the quaternion `[w, x, y, z]`, normalised; an error for a zero or non-finite one.
+pub fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Result<UnitQuaternion<f64>, InputError> {
+    let q = Quaternion::new(w, x, y, z);
+    let norm = q.norm();
+    if !norm.is_finite() || norm < 1e-9 {
+        return Err(InputError::Invalid {
+            arg: "orientation",
+            reason: format!("[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"),
+        });
+    }
+    Ok(UnitQuaternion::from_quaternion(q))
+}
+
 /// Checks that a joint vector lies within the limits (for `reset`).
 fn check_within_limits(arg: &'static str, q: &Joints) -> Result<(), InputError> {
     for i in 0..6 {
@@ -180,9 +209,7 @@ impl Lab {
 
     /// Sets the joint-space modes' goal [rad] (within ±2π; beyond the joint limits is allowed).
     pub fn set_joint_goal(&mut self, q: Joints) -> Result<(), InputError> {
-        for i in 0..6 {
-            check_range("q", Some(i), q[i], -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)?;
-        }
+        check_joint_goal("q", &q)?;
         self.joint_goal = q;
         Ok(())
     }
@@ -192,28 +219,14 @@ impl Lab {
     pub fn set_goal(&mut self, position: Vec3, orientation: Option<[f64; 4]>) -> Result<(), InputError> {
         let orientation = match orientation {
             None => self.goal.orientation,
-            Some([w, x, y, z]) => {
-                let q = Quaternion::new(w, x, y, z);
-                let norm = q.norm();
-                if !norm.is_finite() || norm < 1e-9 {
-                    return Err(InputError::Invalid {
-                        arg: "orientation",
-                        reason: format!(
-                            "[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"
-                        ),
-                    });
-                }
-                UnitQuaternion::from_quaternion(q)
-            }
+            Some(q) => unit_quaternion(q)?,
         };
         self.set_goal_pose(Pose { position, orientation })
     }
 
     /// Sets the operational-space goal pose (the position within the accepted box; beyond reach is allowed).
     pub fn set_goal_pose(&mut self, goal: Pose) -> Result<(), InputError> {
-        for i in 0..3 {
-            check_range("position", Some(i), goal.position[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
-        }
+        check_goal_position("position", &goal.position)?;
         self.goal = goal;
         if self.mode == Mode::Track {
             self.plan_track();
@@ -315,9 +328,8 @@ impl Lab {
 
     /// Applies the preset called `name`: reset to its start, `goto` mode, its goal.
     pub fn load_preset(&mut self, name: &str) -> Result<(), InputError> {
-        let all = crate::presets::presets();
-        let Some(preset) = all.iter().find(|p| p.name == name) else {
-            let allowed = all.iter().map(|p| p.name).collect::<Vec<_>>().join(", ");
+        let Some(preset) = crate::presets::find(name) else {
+            let allowed = crate::presets::presets().iter().map(|p| p.name).collect::<Vec<_>>().join(", ");
             return Err(InputError::UnknownName { arg: "preset", name: name.into(), allowed });
         };
         self.reset(Some(preset.q0))?;

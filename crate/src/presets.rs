@@ -29,6 +29,11 @@ fn goal_from(q0: &Joints, along_head: f64, along_radial: f64, extra: Vec3, turn:
     Pose { position, orientation }
 }
 
+/// The preset called `name`, if any.
+pub fn find(name: &str) -> Option<Preset> {
+    presets().into_iter().find(|p| p.name == name)
+}
+
 /// Every preset, in the panel's order.
 pub fn presets() -> Vec<Preset> {
     let straight = elbow_straight_angle();

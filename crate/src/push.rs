@@ -5,6 +5,7 @@
 //! not part of the motors' torque, and no torque limit applies to it.
 
 use crate::error::{InputError, check_range};
+use crate::lab::check_goal_position;
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 
@@ -26,9 +27,8 @@ pub struct Push {
 }
 
 impl Push {
-    /// A push, validated: `link` 1 to 6, `point` within `POINT_RANGE`, `target` within `target_range` per
-    /// coordinate.
-    pub fn new(link: f64, point: Vec3, target: Vec3, target_range: f64) -> Result<Self, InputError> {
+    /// A push, validated: `link` 1 to 6, `point` within `POINT_RANGE`, `target` within the goals' box.
+    pub fn new(link: f64, point: Vec3, target: Vec3) -> Result<Self, InputError> {
         let link = check_range("link", None, link, 1.0, 6.0)?;
         if link.fract() != 0.0 {
             return Err(InputError::Invalid {
@@ -38,8 +38,8 @@ impl Push {
         }
         for i in 0..3 {
             check_range("point", Some(i), point[i], -POINT_RANGE, POINT_RANGE)?;
-            check_range("target", Some(i), target[i], -target_range, target_range)?;
         }
+        check_goal_position("target", &target)?;
         Ok(Self { link: link as usize, point, target })
     }
 
@@ -50,22 +50,30 @@ impl Push {
 
     /// The grabbed point's velocity at `kin` with joint rates `qd`, J_p q̇ [m/s].
     pub fn point_velocity(&self, kin: &Kinematics, qd: &Joints) -> Vec3 {
-        let p = self.point_in_base(kin);
-        (0..self.link).map(|j| kin.z_in_base(j).cross(&(p - kin.origin_in_base(j))) * qd[j]).sum()
+        self.velocity_at(kin, &self.point_in_base(kin), qd)
     }
 
     /// The spring's force on the link at `kin` and `qd` with `stiffness` [N/m], in the base frame [N].
     pub fn force(&self, kin: &Kinematics, qd: &Joints, stiffness: f64) -> Vec3 {
-        let stretch = self.target - self.point_in_base(kin);
-        (stretch - self.point_velocity(kin, qd) * DAMPING_TIME) * stiffness
+        self.force_at(kin, &self.point_in_base(kin), qd, stiffness)
     }
 
     /// The joint torques the spring exerts, J_p(p)ᵀ F [N·m].
     pub fn torque(&self, kin: &Kinematics, qd: &Joints, stiffness: f64) -> Joints {
         let p = self.point_in_base(kin);
-        let f = self.force(kin, qd, stiffness);
+        let f = self.force_at(kin, &p, qd, stiffness);
         Joints::from_fn(|j, _| {
             if j < self.link { kin.z_in_base(j).dot(&(p - kin.origin_in_base(j)).cross(&f)) } else { 0.0 }
         })
+    }
+
+    /// J_p q̇ for the grabbed point at `p` (base frame).
+    fn velocity_at(&self, kin: &Kinematics, p: &Vec3, qd: &Joints) -> Vec3 {
+        (0..self.link).map(|j| kin.z_in_base(j).cross(&(p - kin.origin_in_base(j))) * qd[j]).sum()
+    }
+
+    /// The spring's force with the grabbed point at `p` (base frame).
+    fn force_at(&self, kin: &Kinematics, p: &Vec3, qd: &Joints, stiffness: f64) -> Vec3 {
+        (self.target - p - self.velocity_at(kin, p, qd) * DAMPING_TIME) * stiffness
     }
 }

@@ -180,6 +180,20 @@ pub struct Field {
     pub access: Access,
 }
 
+impl Field {
+    /// Sets this number, or entry `index` of this six-vector (all six for `None`), to `x` in `settings`;
+    /// false (and nothing set) for a switch. Ranges are checked by `Settings::validate`.
+    pub fn set_number(&self, settings: &mut Settings, index: Option<usize>, x: f64) -> bool {
+        match (self.access, index) {
+            (Access::Number(_, set), _) => *set(settings) = x,
+            (Access::Six(_, set), Some(i)) => set(settings)[i] = x,
+            (Access::Six(_, set), None) => set(settings).fill(x),
+            (Access::Flag(..), _) => return false,
+        }
+        true
+    }
+}
+
 impl core::fmt::Debug for Field {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(self.name)

@@ -4,11 +4,10 @@
 
 use crate::control::Pose;
 use crate::control::modes::Mode;
-use crate::error::check_range;
-use crate::lab::{GOAL_POSITION_RANGE, JOINT_GOAL_RANGE, Lab};
+use crate::lab::{Lab, check_goal_position, check_joint_goal, unit_quaternion};
 use crate::math::{Joints, Vec3};
 use crate::settings::{Access, FIELDS, Settings, field};
-use nalgebra::{Quaternion, UnitQuaternion, Vector6};
+use nalgebra::UnitQuaternion;
 
 /// What a link restores.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,7 +40,7 @@ fn is_close(a: &Pose, b: &Pose) -> bool {
 /// The link for `lab` as it is now (without the leading `#`).
 pub fn encode(lab: &Lab) -> String {
     let mut parts = vec![format!("mode={}", lab.mode().name())];
-    let preset = lab.preset().and_then(|name| crate::presets::presets().into_iter().find(|p| p.name == name));
+    let preset = lab.preset().and_then(crate::presets::find);
     if let Some(p) = &preset {
         parts.push(format!("preset={}", p.name));
     }
@@ -124,11 +123,9 @@ fn shown(text: &str) -> String {
     }
 }
 
-/// Applies one settings entry to `settings`, or says why not.
+/// Applies one settings entry to `settings` and checks the result, or says why not.
 fn apply_setting(settings: &mut Settings, name: &str, value: &str) -> Result<(), String> {
     let f = field(name).ok_or_else(|| "unknown name".to_string())?;
-    let (min, max) = f.range;
-    let checked = |i: Option<usize>, x: f64| check_range(f.name, i, x, min, max).map_err(|e| e.to_string());
     match f.access {
         Access::Flag(_, set) => {
             *set(settings) = match value {
@@ -137,23 +134,22 @@ fn apply_setting(settings: &mut Settings, name: &str, value: &str) -> Result<(),
                 _ => return Err("use 1 or 0".into()),
             }
         }
-        Access::Number(_, set) => *set(settings) = checked(None, parse_fixed::<1>(value)?[0])?,
-        Access::Six(_, set) => {
-            let v = parse_numbers(value)?;
-            let six: Vector6<f64> = match v.len() {
-                1 => Vector6::repeat(checked(None, v[0])?),
-                6 => {
-                    for (i, x) in v.iter().enumerate() {
-                        checked(Some(i), *x)?;
-                    }
-                    Vector6::from_column_slice(&v)
-                }
-                n => return Err(format!("{n} numbers given, 1 or 6 expected")),
-            };
-            *set(settings) = six;
+        Access::Number(..) => {
+            f.set_number(settings, None, parse_fixed::<1>(value)?[0]);
         }
+        Access::Six(..) => match parse_numbers(value)?.as_slice() {
+            [x] => {
+                f.set_number(settings, None, *x);
+            }
+            six @ [_, _, _, _, _, _] => {
+                for (i, x) in six.iter().enumerate() {
+                    f.set_number(settings, Some(i), *x);
+                }
+            }
+            v => return Err(format!("{} numbers given, 1 or 6 expected", v.len())),
+        },
     }
-    Ok(())
+    settings.validate().map_err(|e| e.to_string())
 }
 
 /// What `hash` (with or without its leading `#`) restores, and a reason for each entry it could not use.
@@ -171,33 +167,23 @@ pub fn decode(hash: &str) -> (Shared, Vec<String>) {
             "mode" => Mode::from_name(&value)
                 .map(|m| shared.mode = Some(m))
                 .ok_or_else(|| format!("unknown mode (one of {})", Mode::names())),
-            "preset" => crate::presets::presets()
-                .into_iter()
-                .find(|p| p.name == value)
+            "preset" => crate::presets::find(&value)
                 .map(|p| shared.preset = Some(p.name))
                 .ok_or_else(|| "unknown preset".to_string()),
             "goal" => parse_fixed::<3>(&value).and_then(|p| {
-                for (i, x) in p.iter().enumerate() {
-                    check_range("goal", Some(i), *x, -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)
-                        .map_err(|e| e.to_string())?;
-                }
-                position = Some(Vec3::from(p));
+                let p = Vec3::from(p);
+                check_goal_position("goal", &p).map_err(|e| e.to_string())?;
+                position = Some(p);
                 Ok(())
             }),
-            "orientation" => parse_fixed::<4>(&value).and_then(|[w, x, y, z]| {
-                let q = Quaternion::new(w, x, y, z);
-                if q.norm() < 1e-6 {
-                    return Err("a zero quaternion".into());
-                }
-                orientation = Some(UnitQuaternion::from_quaternion(q));
+            "orientation" => parse_fixed::<4>(&value).and_then(|q| {
+                orientation = Some(unit_quaternion(q).map_err(|e| e.to_string())?);
                 Ok(())
             }),
             "jointGoal" => parse_fixed::<6>(&value).and_then(|q| {
-                for (i, x) in q.iter().enumerate() {
-                    check_range("jointGoal", Some(i), *x, -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)
-                        .map_err(|e| e.to_string())?;
-                }
-                shared.joint_goal = Some(Joints::from(q));
+                let q = Joints::from(q);
+                check_joint_goal("jointGoal", &q).map_err(|e| e.to_string())?;
+                shared.joint_goal = Some(q);
                 Ok(())
             }),
             name => {
@@ -219,10 +205,6 @@ pub fn decode(hash: &str) -> (Shared, Vec<String>) {
         }
         (None, Some(_)) => problems.push("orientation: no goal position given, ignored".into()),
         (None, None) => {}
-    }
-    if let Err(e) = shared.settings.validate() {
-        problems.push(format!("settings: {e}; the defaults used"));
-        shared.settings = Settings::default();
     }
     (shared, problems)
 }

@@ -90,18 +90,15 @@ fn bad_pushes_are_refused_and_letting_go_or_resetting_ends_the_push() {
         (3.0, Vec3::new(0.0, 5.0, 0.0), t),
         (3.0, Vec3::zeros(), Vec3::new(0.0, 0.0, f64::INFINITY)),
     ] {
-        assert!(
-            Push::new(link, point, target, 3.0).is_err(),
-            "link {link}, point {point:?}, target {target:?}"
-        );
+        assert!(Push::new(link, point, target).is_err(), "link {link}, point {point:?}, target {target:?}");
     }
     let mut lab = Lab::new(Settings::default()).unwrap();
-    lab.set_push(Some(Push::new(3.0, Vec3::zeros(), t, 3.0).unwrap()));
+    lab.set_push(Some(Push::new(3.0, Vec3::zeros(), t).unwrap()));
     lab.reset(None).unwrap();
     assert!(lab.push().is_none(), "a reset lets go");
     // Without a push (or with zero stiffness) the held arm stays put.
     let mut lab = Lab::new(Settings { push_stiffness: 0.0, ..Settings::default() }).unwrap();
-    lab.set_push(Some(Push::new(3.0, Vec3::zeros(), t, 3.0).unwrap()));
+    lab.set_push(Some(Push::new(3.0, Vec3::zeros(), t).unwrap()));
     let q0 = lab.sim_state().q;
     lab.step(500).unwrap();
     assert!((lab.sim_state().q - q0).norm() < 1e-9, "zero stiffness pushes nothing");

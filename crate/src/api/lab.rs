@@ -264,8 +264,7 @@ impl JsLab {
         let link = read_number("link", None, &get(&push, "link")).map_err(fail)?;
         let point = Vec3::from(read_array::<3>("point", &get(&push, "point")).map_err(fail)?);
         let target = Vec3::from(read_array::<3>("target", &get(&push, "target")).map_err(fail)?);
-        let push =
-            crate::push::Push::new(link, point, target, crate::lab::GOAL_POSITION_RANGE).map_err(fail)?;
+        let push = crate::push::Push::new(link, point, target).map_err(fail)?;
         self.lab.set_push(Some(push));
         Ok(())
     }

@@ -4,7 +4,6 @@
 use super::View;
 use crate::camera::{OrbitCamera, Ray};
 use crate::gizmo::Drag;
-use crate::lab::GOAL_POSITION_RANGE;
 use crate::math::Vec3;
 use crate::model::kinematics::Kinematics;
 use crate::push::Push;
@@ -121,7 +120,7 @@ impl View {
                         let along = ray.direction.dot(&plane_normal);
                         if along.abs() > 1e-9 {
                             let target = ray.at((plane_point - ray.origin).dot(&plane_normal) / along);
-                            if let Ok(push) = Push::new(link as f64, point, target, GOAL_POSITION_RANGE) {
+                            if let Ok(push) = Push::new(link as f64, point, target) {
                                 lab.set_push(Some(push));
                             }
                         }

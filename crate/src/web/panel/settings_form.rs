@@ -103,11 +103,8 @@ impl Panel {
         let mut next = *lab.settings();
         let result = match text.trim().parse::<f64>() {
             Ok(x) if x.is_finite() => {
-                match (f.access, index) {
-                    (Access::Number(_, set), _) => *set(&mut next) = x,
-                    (Access::Six(_, set), Some(i)) => set(&mut next)[i] = x,
-                    (Access::Six(_, set), None) => set(&mut next).fill(x),
-                    (Access::Flag(..), _) => return,
+                if !f.set_number(&mut next, index, x) {
+                    return;
                 }
                 lab.set_settings(next).map_err(|e| e.to_string())
             }
