@@ -7,7 +7,7 @@ use std::process::Command;
 
 /// The benchmarked cases: three modes far from singularities, and `goto` inside all three locks.
 const MODES: [&str; 4] = ["float", "jgoto", "goto", "goto-singular"];
-/// Ticks per criterion iteration (crate/benches/tick.rs).
+/// Ticks per criterion iteration (crate/core/benches/tick.rs).
 const TICKS_PER_ITERATION: f64 = 100.0;
 
 /// The number after `"key":` at or after the first occurrence of `after` in `json`.
@@ -26,7 +26,7 @@ fn number_after(json: &str, after: &str, key: &str) -> Option<f64> {
 pub fn command() -> Result<(), String> {
     let root = root();
     println!("xtask: native ticks (criterion)");
-    run(Command::new("cargo").args(["bench", "-p", "puma-lab", "--bench", "tick"]).current_dir(&root))?;
+    run(Command::new("cargo").args(["bench", "-p", "puma-core", "--bench", "tick"]).current_dir(&root))?;
     let native: Vec<f64> = MODES
         .iter()
         .map(|mode| {
@@ -82,9 +82,9 @@ pub fn command() -> Result<(), String> {
         .env("PUMA_LAB_XTASK", std::env::current_exe().map_err(|e| e.to_string())?)
         .current_dir(&root))?;
 
-    println!("\nxtask: integrator energy drift (crate/examples/energy.rs)");
+    println!("\nxtask: integrator energy drift (crate/core/examples/energy.rs)");
     run(Command::new("cargo")
-        .args(["run", "--quiet", "--release", "-p", "puma-lab", "--example", "energy"])
+        .args(["run", "--quiet", "--release", "-p", "puma-core", "--example", "energy"])
         .env("PATH", setup::path_with_cargo_bin())
         .current_dir(&root))
 }

@@ -11,7 +11,7 @@ const END: &str = "<!-- scenarios:end -->";
 pub fn command() -> Result<(), String> {
     let root = root();
     let out = Command::new("cargo")
-        .args(["run", "--quiet", "--release", "-p", "puma-lab", "--example", "scenarios"])
+        .args(["run", "--quiet", "--release", "-p", "puma-core", "--example", "scenarios"])
         .current_dir(&root)
         .output()
         .map_err(|e| format!("cannot run cargo: {e}"))?;

@@ -119,13 +119,25 @@ pub fn command() -> Result<(), String> {
         (
             "clippy (wasm32)",
             Counts::Check,
-            cargo(&["clippy", "-p", "puma-lab", "--all-targets", "--target", wasm, "--", "-D", "warnings"]),
+            cargo(&[
+                "clippy",
+                "-p",
+                "puma-core",
+                "-p",
+                "puma-lab",
+                "--all-targets",
+                "--target",
+                wasm,
+                "--",
+                "-D",
+                "warnings",
+            ]),
         ),
         ("native tests (cargo test)", Counts::Cargo, cargo(&["test", "--workspace"])),
         (
             "wasm tests in Node (cargo test --target wasm32-unknown-unknown)",
             Counts::Cargo,
-            cargo(&["test", "-p", "puma-lab", "--target", wasm, "--lib", "--tests"]),
+            cargo(&["test", "-p", "puma-core", "--target", wasm, "--lib", "--tests"]),
         ),
         ("build web/pkg (cargo xtask build)", Counts::Check, {
             let mut cmd = Command::new(&xtask);

@@ -1,0 +1,123 @@
+//! Pins shareable links: what a lab encodes restores the same settings, mode, goal and preset in a fresh
+//! lab; a malformed link restores what it can and names each entry it dropped.
+
+mod common;
+
+use common::dual_test;
+use puma_core::control::modes::Mode;
+use puma_core::share::{apply, decode, encode};
+use puma_core::{Joints, Lab, Settings, Vec3};
+
+fn lab() -> Lab {
+    Lab::new(Settings::default()).unwrap()
+}
+
+fn restored(hash: &str) -> (Lab, Vec<String>) {
+    let (shared, problems) = decode(hash);
+    let mut lab = lab();
+    apply(&mut lab, &shared);
+    (lab, problems)
+}
+
+#[dual_test]
+fn a_fresh_lab_encodes_only_its_mode() {
+    assert_eq!(encode(&lab()), "mode=jhold");
+}
+
+#[dual_test]
+fn settings_mode_and_goal_round_trip() {
+    let mut a = lab();
+    let mut s = *a.settings();
+    s.kp_op.fill(300.0);
+    s.kv_joint = Joints::from_column_slice(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.5]);
+    s.torque_limit = true;
+    s.singularity_blend = false;
+    s.singularity_bound.elbow = 0.1;
+    s.v_max = 0.123_456_7;
+    a.set_settings(s).unwrap();
+    a.set_mode(Mode::Track);
+    let turn = nalgebra::UnitQuaternion::from_euler_angles(0.3, -0.2, 0.1);
+    let goal = Vec3::new(0.35, -0.2, 0.55);
+    let q = turn.quaternion();
+    a.set_goal(goal, Some([q.w, q.i, q.j, q.k])).unwrap();
+    let hash = encode(&a);
+    assert!(hash.contains("kpOp=300&"), "{hash}");
+    assert!(hash.contains("kvJoint=10,20,30,40,50,60.5"), "{hash}");
+    assert!(!hash.contains("servoRate"), "defaults are left out: {hash}");
+    let (b, problems) = restored(&format!("#{hash}"));
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(b.mode(), Mode::Track);
+    let (sa, sb) = (a.settings(), b.settings());
+    assert_eq!(sa.kp_op, sb.kp_op);
+    assert_eq!(sa.kv_joint, sb.kv_joint);
+    assert_eq!((sb.torque_limit, sb.singularity_blend, sb.singularity_bound.elbow), (true, false, 0.1));
+    assert!((sa.v_max - sb.v_max).abs() < 1e-6);
+    assert!((b.goal().position - goal).norm() < 1e-6);
+    assert!(b.goal().orientation.angle_to(&turn) < 1e-5);
+    // Encoding the restored lab gives the same link.
+    assert_eq!(encode(&b), hash);
+}
+
+#[dual_test]
+fn a_preset_round_trips_exactly_and_a_joint_goal_too() {
+    let mut a = lab();
+    a.load_preset("ready-all-three").unwrap();
+    let hash = encode(&a);
+    assert_eq!(hash, "mode=goto&preset=ready-all-three", "the preset's own goal is not repeated");
+    let (b, problems) = restored(&hash);
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(b.preset(), Some("ready-all-three"));
+    assert_eq!(b.goal(), a.goal());
+    assert_eq!(b.sim_state().q, a.sim_state().q);
+    // A reset forgets the preset.
+    let mut c = b.clone();
+    c.reset(None).unwrap();
+    assert_eq!(c.preset(), None);
+
+    let mut j = lab();
+    j.set_mode(Mode::JGoto);
+    let goal = Joints::from_column_slice(&[0.5, -1.0, 1.2, 0.3, -0.4, 0.25]);
+    j.set_joint_goal(goal).unwrap();
+    let (k, problems) = restored(&encode(&j));
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(k.mode(), Mode::JGoto);
+    assert!((k.joint_goal() - goal).norm() < 1e-6);
+}
+
+#[dual_test]
+fn a_malformed_link_keeps_the_defaults_and_names_every_dropped_entry() {
+    let hash = "#kpOp=abc&mode=fly&preset=nope&servoRate=1e9&zzz=1&goal=1,2&kvJoint=1,2,3&torqueLimit=yes\
+                &jointGoal=0,0,0,0,0,NaN&%zz&vMax=0.3";
+    let (lab, problems) = restored(hash);
+    let expected = [
+        "kpOp=abc",
+        "mode=fly",
+        "preset=nope",
+        "servoRate=1e9",
+        "zzz=1",
+        "goal=1,2",
+        "kvJoint=1,2,3",
+        "torqueLimit=yes",
+        "jointGoal=",
+        "%zz=",
+    ];
+    for key in expected {
+        assert!(problems.iter().any(|p| p.starts_with(key)), "no problem reported for {key}: {problems:?}");
+    }
+    assert_eq!(problems.len(), expected.len(), "{problems:?}");
+    // What was valid is kept; the rest is the default.
+    let want = Settings { v_max: 0.3, ..Settings::default() };
+    assert_eq!(*lab.settings(), want);
+    assert_eq!(lab.mode(), puma_core::lab::DEFAULT_MODE);
+    assert!(problems.iter().any(|p| p.contains("10000")), "the servo rate's range is named: {problems:?}");
+}
+
+#[dual_test]
+fn the_notice_text_is_short_and_printable() {
+    let long = "x".repeat(500);
+    let (_, problems) = decode(&format!("#{long}=%0A%3Cscript%3E"));
+    assert_eq!(problems.len(), 1);
+    let p = &problems[0];
+    assert!(p.len() < 150, "{p}");
+    assert!(!p.contains('\n'), "control characters are replaced: {p:?}");
+}

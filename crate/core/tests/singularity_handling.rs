@@ -1,0 +1,300 @@
+//! Pins singularity handling (handout equations (1)–(3) and "Finding a joint torque to escape"): the
+//! selection matrix for all 8 lock combinations, the escape torques' directions, bit-for-bit agreement with
+//! the plain law away from singularities, every preset reaching its goal within the torque limits, the
+//! beyond-reach preset at rest, small torque steps at flag switches, and a seeded random stress test.
+
+mod common;
+
+use common::{Rng, dual_test};
+use nalgebra::{SVD, Vector6};
+use puma_core::control::modes::Mode;
+use puma_core::control::orientation::orientation_error;
+use puma_core::control::singularity::{
+    Locks, SingularDirections, get_escape_torque, get_nonsingular_selection,
+};
+use puma_core::model::puma560::{Q_MAX, Q_MIN, elbow_straight_angle};
+use puma_core::presets::{head_lock_q2, presets};
+use puma_core::sim::{Dynamics, State};
+use puma_core::{Joints, Kinematics, Lab, Settings, SingularityFunctions};
+
+fn all_combinations() -> impl Iterator<Item = Locks> {
+    (0..8u8).map(|b| Locks { head: b & 1 != 0, elbow: b & 2 != 0, wrist: b & 4 != 0 })
+}
+
+/// A configuration exactly in the given locks (and near none of the others).
+fn exactly_in(locks: &Locks) -> Joints {
+    let q3 = if locks.elbow { elbow_straight_angle() } else { 0.9 };
+    let q2 = if locks.head { head_lock_q2(q3) } else { -0.6 };
+    Joints::new(0.3, q2, q3, 0.4, if locks.wrist { 0.0 } else { 0.8 }, 0.2)
+}
+
+#[dual_test]
+fn selection_matrix_for_all_eight_combinations() {
+    let mut rng = Rng::new(21);
+    for locks in all_combinations() {
+        for sample in 0..20 {
+            // The exact singular configuration first, then random ones (S is defined everywhere).
+            let q = if sample == 0 { exactly_in(&locks) } else { rng.q() };
+            let kin = Kinematics::new(&q);
+            let sel = get_nonsingular_selection(&kin, &locks);
+            let n = 6 - locks.count();
+            assert_eq!(sel.rows, n, "{locks:?}: n′ = {} rows, expected {n}", sel.rows);
+            let s = sel.s.rows(0, n).into_owned();
+            let gram = &s * s.transpose();
+            let orth = (gram - nalgebra::DMatrix::identity(n, n)).abs().max();
+            assert!(orth < 1e-12, "{locks:?}: rows not orthonormal (|SSᵀ − I| = {orth:e}) at {q:?}");
+            assert!(sel.s.rows(n, 6 - n).iter().all(|&x| x == 0.0), "{locks:?}: padding rows not zero");
+            let dirs = SingularDirections::new(&kin);
+            let linear = |v: nalgebra::Vector3<f64>| Vector6::new(v.x, v.y, v.z, 0.0, 0.0, 0.0);
+            let angular = |v: nalgebra::Vector3<f64>| Vector6::new(0.0, 0.0, 0.0, v.x, v.y, v.z);
+            for (active, u, name) in [
+                (locks.head, linear(dirs.head), "y1"),
+                (locks.elbow, linear(dirs.elbow), "p/|p|"),
+                (locks.wrist, angular(dirs.wrist), "x4"),
+            ] {
+                if active {
+                    let leak = (sel.s * u).abs().max();
+                    assert!(leak < 1e-12, "{locks:?}: S does not remove {name} (|S u| = {leak:e}) at {q:?}");
+                }
+            }
+            if sample == 0 {
+                let j_r = (sel.s * kin.jacobian()).rows(0, n).into_owned();
+                let sigma = SVD::new(j_r, false, false).singular_values.min();
+                assert!(
+                    sigma > 1e-3,
+                    "{locks:?}: J_r = S J not full rank at the exact singularity (σ_min = {sigma:e})"
+                );
+            }
+        }
+    }
+}
+
+fn escape_acceleration(q: Joints, dx: Vector6<f64>, locks: Locks) -> Joints {
+    let d = Dynamics::new(&State { q, dq: Joints::zeros(), time: 0.0 }, true);
+    d.solve_a(&get_escape_torque(&d, &dx, &locks, &Settings::default()))
+}
+
+#[dual_test]
+fn escape_torques_point_out_of_each_lock_toward_the_goal() {
+    let straight = elbow_straight_angle();
+    // Elbow, goal nearer: bend (q3 leaves straight); the shoulder turns the other way.
+    let q = Joints::new(0.2, -0.6, straight, 0.3, 0.8, 0.2);
+    let inward = -SingularDirections::new(&Kinematics::new(&q)).elbow * 0.1;
+    let a = escape_acceleration(
+        q,
+        Vector6::new(inward.x, inward.y, inward.z, 0.0, 0.0, 0.0),
+        Locks { elbow: true, ..Locks::default() },
+    );
+    assert!(a[2].abs() > 1.0 && a[1] * a[2] < 0.0, "elbow bend: q̈2 = {:.2}, q̈3 = {:.2}", a[1], a[2]);
+    // The bend moves q2 away from its nearer limit (here the upper one, 45°: q2 must decrease).
+    assert!(
+        Q_MAX[1] - q[1] < q[1] - Q_MIN[1] && a[1] < 0.0,
+        "elbow bend moves q2 toward its nearer limit: q̈2 = {:.2}",
+        a[1]
+    );
+    // Elbow slightly bent, goal farther: straighten (q3 toward atan2(d4, a3)).
+    let q = Joints::new(0.2, -0.6, straight + 0.1, 0.3, 0.8, 0.2);
+    let outward = SingularDirections::new(&Kinematics::new(&q)).elbow * 0.1;
+    let a = escape_acceleration(
+        q,
+        Vector6::new(outward.x, outward.y, outward.z, 0.0, 0.0, 0.0),
+        Locks { elbow: true, ..Locks::default() },
+    );
+    assert!(a[2] < -1.0, "elbow straighten from a +0.1 rad bend: q̈3 = {:.2}", a[2]);
+    // Head, goal along y1: q1 turns (either way aligns x1 with ±y1; it must turn).
+    let q = Joints::new(0.2, head_lock_q2(0.9), 0.9, 0.3, 0.8, 0.2);
+    let y1 = SingularDirections::new(&Kinematics::new(&q)).head * 0.1;
+    let a = escape_acceleration(
+        q,
+        Vector6::new(y1.x, y1.y, y1.z, 0.0, 0.0, 0.0),
+        Locks { head: true, ..Locks::default() },
+    );
+    assert!(a[0].abs() > 1.0, "head escape: q̈1 = {:.3}", a[0]);
+    // Head near the q1 limit: the short way (toward +160°) is blocked, so it turns the long way round.
+    let q = Joints::new(Q_MAX[0] - 0.2, head_lock_q2(0.9), 0.9, 0.3, 0.8, 0.2);
+    let kin = Kinematics::new(&q);
+    let (x1, y1) = (kin.base_from_link[0].axis(0), SingularDirections::new(&kin).head);
+    let toward = (y1 * 1.0 + x1 * 0.3) * 0.1; // aligning x1 needs +0.28 rad (blocked) or −2.86 rad
+    let a = escape_acceleration(
+        q,
+        Vector6::new(toward.x, toward.y, toward.z, 0.0, 0.0, 0.0),
+        Locks { head: true, ..Locks::default() },
+    );
+    assert!(a[0] < -1.0, "head escape at the q1 limit should go the long way (negative): q̈1 = {:.3}", a[0]);
+    // Wrist, goal turned about x4: q4 and q6 turn opposite ways.
+    let q = Joints::new(0.3, -0.8, 1.2, 0.5, 0.0, 0.2);
+    let x4 = SingularDirections::new(&Kinematics::new(&q)).wrist * 0.5;
+    let a = escape_acceleration(
+        q,
+        Vector6::new(0.0, 0.0, 0.0, x4.x, x4.y, x4.z),
+        Locks { wrist: true, ..Locks::default() },
+    );
+    assert!(a[3].abs() > 1.0 && a[3] * a[5] < 0.0, "wrist escape: q̈4 = {:.2}, q̈6 = {:.2}", a[3], a[5]);
+}
+
+#[dual_test]
+fn each_single_lock_preset_leaves_its_lock_and_approaches_the_goal() {
+    for (name, measure) in [("head-lock", 0usize), ("elbow-lock-near", 1), ("wrist-lock", 2)] {
+        let mut lab = Lab::new(Settings::default()).unwrap();
+        lab.load_preset(name).unwrap();
+        let f = |lab: &Lab| {
+            let f = SingularityFunctions::new(&lab.state().q);
+            [f.head, f.elbow, f.wrist][measure].abs()
+        };
+        let error = |lab: &Lab| {
+            let s = lab.state();
+            (s.goal.position - s.pose.position).norm()
+                + orientation_error(&s.goal.orientation, &s.pose.orientation).norm()
+        };
+        let (f0, e0) = (f(&lab), error(&lab));
+        lab.step(1500).unwrap();
+        let (f1, e1) = (f(&lab), error(&lab));
+        assert!(f1 > f0 + 0.02, "{name}: singularity measure {f0:.3} → {f1:.3} after 1.5 s");
+        assert!(e1 < 0.8 * e0, "{name}: goal error {e0:.3} → {e1:.3} after 1.5 s");
+    }
+}
+
+#[dual_test]
+fn outside_singularities_handling_on_and_off_agree_bit_for_bit() {
+    let run = |handling: bool| {
+        let mut lab = Lab::new(Settings { singularity_handling: handling, ..Settings::default() }).unwrap();
+        lab.load_preset("far-from-singular").unwrap();
+        (0..40)
+            .map(|_| {
+                lab.step(100).unwrap();
+                let s = lab.state();
+                (s.q, s.tau_commanded, s.singularities)
+            })
+            .collect::<Vec<_>>()
+    };
+    let (on, off) = (run(true), run(false));
+    for (k, (a, b)) in on.iter().zip(&off).enumerate() {
+        assert_eq!(a.2, Locks::default(), "the far preset entered a lock at t = {} s", (k + 1) as f64 * 0.1);
+        assert_eq!(a.0, b.0, "q differs at t = {} s with handling on and off", (k + 1) as f64 * 0.1);
+        assert_eq!(a.1, b.1, "τ differs at t = {} s with handling on and off", (k + 1) as f64 * 0.1);
+    }
+}
+
+#[dual_test]
+fn every_preset_reaches_its_goal_within_the_torque_limits() {
+    for preset in presets() {
+        let mut lab = Lab::new(Settings::default()).unwrap();
+        assert!(!lab.settings().torque_limit, "the torque-limit switch must be off for this test");
+        lab.load_preset(preset.name).unwrap();
+        let mut last_tau = lab.state().tau_commanded;
+        let mut late_step = 0.0f64;
+        for k in 0..5000 {
+            lab.step(1).unwrap();
+            let s = lab.state();
+            if k >= 3000 {
+                late_step = late_step.max((s.tau_commanded - last_tau).abs().max());
+            }
+            last_tau = s.tau_commanded;
+        }
+        let s = lab.state();
+        let name = preset.name;
+        assert!(!s.diverged, "{name}: {}", s.message);
+        assert!(s.torque_ratio_peak <= 1.0, "{name}: torque ratio peak {:.3} > 1", s.torque_ratio_peak);
+        let ep = (s.goal.position - s.pose.position).norm();
+        let er = orientation_error(&s.goal.orientation, &s.pose.orientation).norm().to_degrees();
+        if name == "elbow-lock-beyond-reach" {
+            // Beyond reach: the arm straightens and stays there, at rest, without chatter.
+            assert!(s.dq.abs().max() < 1e-3, "{name}: still moving at {:.2e} rad/s", s.dq.abs().max());
+            assert!(
+                late_step < 0.01,
+                "{name}: torque changes by {late_step:.3} N·m per tick in the last 2 s"
+            );
+            assert!(ep > 0.1, "{name}: a goal beyond reach was 'reached' ({ep:.3} m)");
+        } else {
+            assert!(
+                ep < 0.005 && er < 2.0,
+                "{name}: errors {:.1} mm, {er:.2}° after 5 s (5 mm, 2°)",
+                ep * 1000.0
+            );
+        }
+    }
+}
+
+#[dual_test]
+fn blending_keeps_torque_steps_at_flag_switches_small() {
+    let mut worst = (0.0f64, "");
+    for preset in presets() {
+        let mut lab = Lab::new(Settings::default()).unwrap();
+        lab.load_preset(preset.name).unwrap();
+        let mut last = lab.state();
+        for _ in 0..5000 {
+            lab.step(1).unwrap();
+            let s = lab.state();
+            if s.singularities != last.singularities {
+                let step = (s.tau_commanded - last.tau_commanded).abs().max();
+                if step > worst.0 {
+                    worst = (step, preset.name);
+                }
+            }
+            last = s;
+        }
+    }
+    assert!(worst.0 < 2.0, "largest torque step at a flag switch {:.2} N·m ({})", worst.0, worst.1);
+}
+
+#[dual_test]
+fn random_starts_near_singularities_never_diverge_and_mostly_arrive() {
+    let mut rng = Rng::new(2026);
+    let (mut reached, total) = (0, 200);
+    let mut misses = Vec::new();
+    for trial in 0..total {
+        // Start inside a random non-empty set of locks, a little off each exact singularity.
+        let bits = 1 + (rng.next_u64() % 7) as u8;
+        let locks = Locks { head: bits & 1 != 0, elbow: bits & 2 != 0, wrist: bits & 4 != 0 };
+        let mut q = rng.q().map(|x| x * 0.7);
+        if locks.elbow {
+            q[2] = elbow_straight_angle() + rng.range(-0.1, 0.1);
+        }
+        if locks.head {
+            q[1] = head_lock_q2(q[2]) + rng.range(-0.05, 0.05);
+        }
+        if locks.wrist {
+            q[4] = rng.range(-0.08, 0.08);
+        }
+        // A reachable goal: the pose of a nearby configuration within the limits, outside every lock's blend
+        // band (a goal inside a band is reached along its singular direction only by the escape's slow
+        // proportional approach; `cargo xtask scenarios` reports that case).
+        let bound = Settings::default().singularity_bound;
+        let target = loop {
+            let t =
+                Joints::from_fn(|i, _| (q[i] + rng.range(-0.5, 0.5)).clamp(Q_MIN[i] + 0.1, Q_MAX[i] - 0.1));
+            let f = SingularityFunctions::new(&t);
+            let band = 1.0 + puma_core::control::singularity::BLEND_BAND;
+            if f.head.abs() > band * bound.head
+                && f.elbow.abs() > band * bound.elbow
+                && f.wrist.abs() > band * bound.wrist
+            {
+                break t;
+            }
+        };
+        let goal = puma_core::control::Pose::of(&Kinematics::new(&target));
+        let mut lab = Lab::new(Settings::default()).unwrap();
+        lab.reset(Some(q)).unwrap();
+        lab.set_mode(Mode::Goto);
+        let g = goal.orientation.quaternion();
+        lab.set_goal(goal.position, Some([g.w, g.i, g.j, g.k])).unwrap();
+        lab.step(8000).unwrap();
+        let s = lab.state();
+        assert!(!s.diverged, "trial {trial} diverged from {q:?}: {}", s.message);
+        let ep = (s.goal.position - s.pose.position).norm();
+        let er = orientation_error(&s.goal.orientation, &s.pose.orientation).norm().to_degrees();
+        if ep < 0.005 && er < 2.0 {
+            reached += 1;
+        } else {
+            misses.push(format!("#{trial} {locks:?}: {:.1} mm {er:.1}°", ep * 1000.0));
+        }
+    }
+    let share = f64::from(reached) / f64::from(total);
+    eprintln!("random stress: reached {reached} of {total} ({:.1} %) within 8 s", share * 100.0);
+    assert!(
+        share >= 0.95,
+        "reached {reached} of {total} ({:.1} %) within 8 s; misses: {}",
+        share * 100.0,
+        misses.join("; ")
+    );
+}

@@ -1,0 +1,41 @@
+//! `pumaModel(q, qd?)`: the model at one configuration, for scripts and tests.
+
+use super::convert::{js_error, numbers, read_array, row_major, set};
+use js_sys::Object;
+use puma_core::math::Joints;
+use puma_core::model::dynamics::{coriolis_torque, gravity_torque, mass_matrix};
+use puma_core::model::kinematics::Kinematics;
+use puma_core::model::puma560::ROTOR_INERTIA;
+use puma_core::model::singularity::SingularityFunctions;
+use wasm_bindgen::prelude::*;
+
+/// The PUMA 560 model at joint angles `q` [rad] and rates `qd` [rad/s] (default zeros): positions,
+/// rotation, Jacobians, A, rotor inertia, G, b and the singularity functions (`spec/js-api.md`).
+#[wasm_bindgen(js_name = pumaModel)]
+pub fn puma_model(q: JsValue, qd: JsValue) -> Result<Object, JsError> {
+    let q = Joints::from(read_array::<6>("q", &q).map_err(|e| js_error("pumaModel", &e))?);
+    let qd = if qd.is_undefined() {
+        Joints::zeros()
+    } else {
+        Joints::from(read_array::<6>("qd", &qd).map_err(|e| js_error("pumaModel", &e))?)
+    };
+    let kin = Kinematics::new(&q);
+    let functions = SingularityFunctions::new(&q);
+    let out = Object::new();
+    set(&out, "wristPosition", &numbers(kin.p_wrist_in_base().iter()));
+    set(&out, "flangePosition", &numbers(kin.base_from_flange().translation.iter()));
+    set(&out, "rotation", &row_major(&kin.base_from_wrist_rotation()));
+    set(&out, "jacobian", &row_major(&kin.jacobian()));
+    set(&out, "flangeJacobian", &row_major(&kin.flange_jacobian()));
+    set(&out, "massMatrix", &row_major(&mass_matrix(&kin)));
+    set(&out, "rotorInertia", &numbers(ROTOR_INERTIA.iter()));
+    set(&out, "gravity", &numbers(gravity_torque(&kin).iter()));
+    set(&out, "coriolis", &numbers(coriolis_torque(&kin, &qd).iter()));
+    let singular = Object::new();
+    set(&singular, "head", &functions.head.into());
+    set(&singular, "elbow", &functions.elbow.into());
+    set(&singular, "wrist", &functions.wrist.into());
+    set(&out, "singularityFunctions", &singular);
+    set(&out, "jacobianDeterminant", &kin.jacobian().determinant().into());
+    Ok(out)
+}

@@ -1,0 +1,174 @@
+//! Pointer input: each DOM event becomes an `Input`, and the frame applies them in order: picking the gizmo
+//! or a link, orbiting, panning, pinching, dragging the goal and pushing the arm.
+
+use super::View;
+use puma_core::camera::{OrbitCamera, Ray};
+use puma_core::gizmo::Drag;
+use puma_core::math::Vec3;
+use puma_core::model::kinematics::Kinematics;
+use puma_core::push::Push;
+use puma_core::scene::ArmSolids;
+
+/// One pointer event, in canvas CSS pixels.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Input {
+    Down { id: i32, x: f64, y: f64, button: i16, shift: bool },
+    Move { id: i32, x: f64, y: f64 },
+    Up { id: i32 },
+    Wheel { delta: f64 },
+    ResetView,
+}
+
+/// What the pointers are doing.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Gesture {
+    Idle,
+    Orbit,
+    Pan,
+    Drag(Drag),
+    /// Pushing the arm: the grabbed link and point (in its frame), and the camera-facing plane through
+    /// the grab point in which the pointer moves the spring's end.
+    Push {
+        link: usize,
+        point: Vec3,
+        plane_point: Vec3,
+        plane_normal: Vec3,
+    },
+    Pinch {
+        start_gap: f64,
+        start_distance: f64,
+    },
+}
+
+/// A pointer that is down.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Pointer {
+    id: i32,
+    x: f64,
+    y: f64,
+}
+
+impl View {
+    pub(super) fn apply_inputs(&mut self, lab: &mut puma_core::lab::Lab) {
+        let inputs = std::mem::take(&mut self.inputs);
+        for input in &inputs {
+            self.apply(*input, lab);
+        }
+        self.inputs = inputs;
+        self.inputs.clear();
+    }
+
+    fn apply(&mut self, input: Input, lab: &mut puma_core::lab::Lab) {
+        match input {
+            Input::Down { id, x, y, button, shift } => {
+                self.pointers.retain(|p| p.id != id);
+                self.pointers.push(Pointer { id, x, y });
+                if self.pointers.len() == 2 {
+                    let gap = self.pointer_gap();
+                    self.gesture =
+                        Gesture::Pinch { start_gap: gap.max(1.0), start_distance: self.camera.distance };
+                    return;
+                }
+                let handle = if self.gizmo_shown && button == 0 && !shift {
+                    self.gizmo().pick(&self.ray(x, y))
+                } else {
+                    None
+                };
+                let ray = self.ray(x, y);
+                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &ray)) {
+                    Some(drag) => Gesture::Drag(drag),
+                    None if button == 2 || shift => Gesture::Pan,
+                    // A link under the pointer is grabbed with the push spring; empty space orbits.
+                    None => match (button == 0).then(|| self.arm_under(&ray)).flatten() {
+                        Some((link, hit)) => {
+                            let kin = Kinematics::new(&self.q);
+                            let point = kin.base_from_link[link - 1].inverse_apply(&hit);
+                            let push = Push { link, point, target: hit };
+                            lab.set_push(Some(push));
+                            Gesture::Push { link, point, plane_point: hit, plane_normal: -ray.direction }
+                        }
+                        None => Gesture::Orbit,
+                    },
+                };
+                self.set_cursor();
+            }
+            Input::Move { id, x, y } => {
+                let Some(index) = self.pointers.iter().position(|p| p.id == id) else {
+                    // A hover: highlight the handle under the pointer; show whether a link can be grabbed.
+                    let ray = self.ray(x, y);
+                    self.hovered = if self.gizmo_shown { self.gizmo().pick(&ray) } else { None };
+                    self.over_arm = self.hovered.is_none() && self.arm_under(&ray).is_some();
+                    self.set_cursor();
+                    return;
+                };
+                let (dx, dy) = (x - self.pointers[index].x, y - self.pointers[index].y);
+                self.pointers[index] = Pointer { id, x, y };
+                match self.gesture {
+                    Gesture::Orbit => self.camera.orbit(dx, dy),
+                    Gesture::Pan => self.camera.pan(dx, dy, self.css_size().1),
+                    Gesture::Drag(drag) => {
+                        // A goal outside the accepted box is refused; the goal stays where it was.
+                        if let Some(goal) = drag.update(&self.ray(x, y))
+                            && lab.set_goal_pose(goal).is_ok()
+                        {
+                            self.goal = goal;
+                        }
+                        self.hovered = Some(drag.handle);
+                    }
+                    Gesture::Push { link, point, plane_point, plane_normal } => {
+                        let ray = self.ray(x, y);
+                        let along = ray.direction.dot(&plane_normal);
+                        if along.abs() > 1e-9 {
+                            let target = ray.at((plane_point - ray.origin).dot(&plane_normal) / along);
+                            if let Ok(push) = Push::new(link as f64, point, target) {
+                                lab.set_push(Some(push));
+                            }
+                        }
+                    }
+                    Gesture::Pinch { start_gap, start_distance } => {
+                        self.camera.distance = start_distance;
+                        self.camera.zoom(start_gap / self.pointer_gap().max(1.0));
+                    }
+                    Gesture::Idle => {}
+                }
+            }
+            Input::Up { id } => {
+                self.pointers.retain(|p| p.id != id);
+                if matches!(self.gesture, Gesture::Push { .. }) {
+                    lab.set_push(None);
+                }
+                self.gesture = Gesture::Idle;
+                self.set_cursor();
+            }
+            Input::Wheel { delta } => self.camera.zoom((delta * 0.001).exp()),
+            Input::ResetView => self.camera = OrbitCamera::default(),
+        }
+    }
+
+    /// The link under `ray` (1 to 6) and the point hit, in the base frame.
+    fn arm_under(&self, ray: &Ray) -> Option<(usize, Vec3)> {
+        ArmSolids::new(&Kinematics::new(&self.q)).pick(ray).map(|(link, hit, _)| (link, hit))
+    }
+
+    /// The canvas cursor: a hand over a grabbable link, closed while pushing; a pointer over a gizmo handle.
+    fn set_cursor(&mut self) {
+        let cursor = match self.gesture {
+            Gesture::Push { .. } => "grabbing",
+            Gesture::Drag(_) => "move",
+            _ if self.hovered.is_some() => "pointer",
+            _ if self.over_arm => "grab",
+            _ => "",
+        };
+        if cursor != self.cursor {
+            self.canvas.style().set_property("cursor", cursor).ok();
+            self.cursor = cursor;
+        }
+    }
+
+    fn pointer_gap(&self) -> f64 {
+        match self.pointers.as_slice() {
+            [a, b, ..] => (a.x - b.x).hypot(a.y - b.y),
+            _ => 0.0,
+        }
+    }
+}

@@ -1,0 +1,161 @@
+//! The keyboard: the shortcuts (one table, also shown in the help overlay), the help overlay with the
+//! lab's steps, and collapsing the panel.
+
+use super::{Command, Panel, append, element};
+use puma_core::control::modes::Mode;
+use std::rc::Rc;
+use wasm_bindgen::JsCast;
+use web_sys::Element;
+
+/// The keyboard shortcuts as the help lists them: the key and what it does (`command_for_key` maps the
+/// keys).
+const SHORTCUTS: [(&str, &str); 15] = [
+    ("Space", "pause / run"),
+    (".", "step one servo tick (while paused)"),
+    ("R", "reset to the home pose"),
+    ("F", "float mode"),
+    ("H", "hold mode (hold the current pose)"),
+    ("J", "jgoto mode (joint goal)"),
+    ("G", "goto mode (operational-space goal)"),
+    ("T", "track mode (trajectory to the goal)"),
+    ("1 – 9", "load scenario 1 – 9"),
+    ("B", "A/B: a translucent second arm with singularity handling off"),
+    ("V", "reset the camera"),
+    ("P", "collapse or expand the panel"),
+    ("+ / −", "speed up / slow down the simulation"),
+    ("?", "show or hide this help"),
+    ("Esc", "close this help"),
+];
+
+/// The lab in a few steps, for the help overlay.
+const LAB_STEPS: [&str; 5] = [
+    "Pick a scenario (a button under Scenarios, or 1 – 9): the arm starts at a singular pose in goto mode.",
+    "Watch it with singularity handling on: the lock lights, the escape, the torque bars staying green.",
+    "Untick Singularity handling and load it again: with the torque limit off, the bars and the status      strip turn red when the plain law asks for more torque than the motors have.",
+    "Tick A/B to run both at once: the red translucent arm is the one without handling.",
+    "Change gains, bounds or velocity limits under Settings; the address bar keeps a link to what you see.",
+];
+
+/// The speeds the + and − keys step through (simulated seconds per real second).
+const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0];
+
+/// What key `key` asks for, with the speed now `speed`.
+fn command_for_key(key: &str, speed: f64) -> Option<Command> {
+    let step = |up: bool| {
+        let next = if up {
+            SPEEDS.iter().copied().find(|s| *s > speed + 1e-9).unwrap_or(speed)
+        } else {
+            SPEEDS.iter().rev().copied().find(|s| *s < speed - 1e-9).unwrap_or(speed)
+        };
+        Command::Speed(next)
+    };
+    Some(match key {
+        " " => Command::TogglePause,
+        "." => Command::Step,
+        "r" | "R" => Command::Reset,
+        "f" | "F" => Command::Mode(Mode::Float),
+        "h" | "H" => Command::Mode(Mode::Hold),
+        "j" | "J" => Command::Mode(Mode::JGoto),
+        "g" | "G" => Command::Mode(Mode::Goto),
+        "t" | "T" => Command::Mode(Mode::Track),
+        "v" | "V" => Command::ResetView,
+        "b" | "B" => Command::Compare(None),
+        "p" | "P" => Command::TogglePanel,
+        "+" | "=" => step(true),
+        "-" => step(false),
+        "?" => Command::Help(None),
+        "Escape" => Command::Help(Some(false)),
+        digit => {
+            let n: usize = digit.parse().ok().filter(|n| (1..=9).contains(n))?;
+            Command::Preset(puma_core::presets::presets().get(n - 1)?.name)
+        }
+    })
+}
+
+impl Panel {
+    /// The keyboard shortcuts (on the document, ignored while typing in a field or with a modifier held)
+    /// and the help overlay that lists them.
+    pub(super) fn build_keyboard(&mut self) {
+        let d = self.document.clone();
+        let Some(body) = d.body() else { return };
+        let help = element(&d, "div", "help", "");
+        help.set_id("help");
+        help.set_attribute("role", "dialog").ok();
+        help.set_attribute("aria-modal", "false").ok();
+        help.set_attribute("aria-labelledby", "help-title").ok();
+        help.set_attribute("hidden", "").ok();
+        let title = element(&d, "h2", "", "Keyboard shortcuts");
+        title.set_id("help-title");
+        append(&help, &title);
+        let table = element(&d, "table", "", "");
+        for (key, what) in SHORTCUTS {
+            let row = element(&d, "tr", "", "");
+            let k = element(&d, "td", "", "");
+            append(&k, &element(&d, "kbd", "", key));
+            append(&row, &k);
+            append(&row, &element(&d, "td", "", what));
+            append(&table, &row);
+        }
+        append(&help, &table);
+        append(&help, &element(&d, "h2", "", "Doing the lab"));
+        let steps = element(&d, "ol", "steps", "");
+        for step in LAB_STEPS {
+            append(&steps, &element(&d, "li", "", step));
+        }
+        append(&help, &steps);
+        let close = element(&d, "button", "", "Close");
+        close.set_attribute("type", "button").ok();
+        close.set_attribute("data-action", "close-help").ok();
+        append(&help, &close);
+        self.listen(&close, "click", |_| Some(Command::Help(Some(false))));
+        body.append_child(&help).ok();
+        self.help = Some(help);
+        if let Some(button) = d.get_element_by_id("help-button") {
+            self.listen(&button, "click", |_| Some(Command::Help(None)));
+        }
+        if let Some(button) = d.get_element_by_id("panel-toggle") {
+            self.listen(&button, "click", |_| Some(Command::TogglePanel));
+        }
+        let speed = Rc::clone(&self.speed);
+        let document: Element = d.document_element().expect("document element");
+        self.listen(&document, "keydown", move |e| {
+            let e: &web_sys::KeyboardEvent = e.dyn_ref()?;
+            if e.ctrl_key() || e.meta_key() || e.alt_key() || (e.repeat() && e.key() != ".") {
+                return None;
+            }
+            let typing = e.target().and_then(|t| t.dyn_into::<Element>().ok()).is_some_and(|t| {
+                matches!(t.tag_name().as_str(), "INPUT" | "TEXTAREA" | "SELECT")
+                    || t.has_attribute("contenteditable")
+            });
+            if typing {
+                return None;
+            }
+            let command = command_for_key(&e.key(), speed.get())?;
+            e.prevent_default();
+            Some(command)
+        });
+    }
+
+    /// Collapses the panel (the view takes the whole width) or expands it again.
+    pub fn toggle_panel(&self) {
+        let Some(body) = self.document.body() else { return };
+        let collapsed = body.get_attribute("data-panel").as_deref() == Some("collapsed");
+        body.set_attribute("data-panel", if collapsed { "open" } else { "collapsed" }).ok();
+        if let Some(button) = self.document.get_element_by_id("panel-toggle") {
+            button.set_attribute("aria-expanded", if collapsed { "true" } else { "false" }).ok();
+            button.set_text_content(Some(if collapsed { "Hide panel" } else { "Show panel" }));
+        }
+    }
+
+    /// Shows, hides or toggles the keyboard help.
+    pub fn help(&self, show: Option<bool>) {
+        if let Some(help) = &self.help {
+            let show = show.unwrap_or_else(|| help.has_attribute("hidden"));
+            if show {
+                help.remove_attribute("hidden").ok()
+            } else {
+                help.set_attribute("hidden", "").ok()
+            };
+        }
+    }
+}

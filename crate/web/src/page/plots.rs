@@ -1,0 +1,243 @@
+//! The live plots: one 2D canvas in the panel with three panes over the last 10 s: each joint's torque
+//! demand against its limit, the distance to the goal, and the smallest singular value of J with the
+//! periods in which each lock was on shaded in the lock's colour. The data is `plots::History`.
+
+use puma_core::plots::{History, Sample, WINDOW};
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, Document, Element, HtmlCanvasElement};
+
+/// The joints' line colours (τ1 … τ6).
+const JOINT_COLOURS: [&str; 6] = ["#ff6b6b", "#ffa94d", "#ffd43b", "#69db7c", "#4dabf7", "#da77f2"];
+/// The locks' shading colours (head, elbow, wrist), as the panel's lights.
+const LOCK_COLOURS: [&str; 3] = ["rgba(240,64,216,0.28)", "rgba(255,140,26,0.28)", "rgba(26,216,255,0.22)"];
+const POSITION_COLOUR: &str = "#e0a84f";
+const ORIENTATION_COLOUR: &str = "#8ecbff";
+const SIGMA_COLOUR: &str = "#dfe3ea";
+const GRID_COLOUR: &str = "#232b38";
+const TEXT_COLOUR: &str = "#8a93a3";
+const LIMIT_COLOUR: &str = "#e0443a";
+/// The canvas's CSS height [px] (three panes).
+const CSS_HEIGHT: f64 = 246.0;
+const PANES: usize = 3;
+/// Space for a pane's title above its plot area, and on the left for the axis labels [CSS px].
+const TITLE: f64 = 14.0;
+const LEFT: f64 = 34.0;
+
+/// The plots' canvas and the history it draws.
+pub struct Plots {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    history: History,
+    /// The canvas's CSS width, measured at the start of a frame (before the panel writes to the DOM).
+    css_width: f64,
+    dash: wasm_bindgen::JsValue,
+    solid: wasm_bindgen::JsValue,
+}
+
+impl core::fmt::Debug for Plots {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Plots").field("samples", &self.history.len()).finish_non_exhaustive()
+    }
+}
+
+/// One pane's plot area in canvas pixels.
+#[derive(Clone, Copy)]
+struct Area {
+    x: f64,
+    y: f64,
+    w: f64,
+    h: f64,
+}
+
+impl Plots {
+    /// Creates the canvas (appended to `parent`); `None` when 2D canvases are unavailable.
+    pub fn new(document: &Document, parent: &Element) -> Option<Self> {
+        let canvas: HtmlCanvasElement = document.create_element("canvas").ok()?.dyn_into().ok()?;
+        canvas.set_id("plots");
+        canvas.set_attribute("role", "img").ok();
+        canvas.set_attribute(
+            "aria-label",
+            "Live plots over the last 10 seconds: torque demand over limit per joint, distance to the goal, \
+             and the smallest singular value of the Jacobian with the singularity locks shaded",
+        )
+        .ok();
+        parent.append_child(&canvas).ok()?;
+        // A CPU-backed canvas: the plots are a few hundred line segments a few times a second, which Skia
+        // draws on the main thread in microseconds, while a GPU-backed one was seen to cost every frame
+        // a fifth more main-thread time on a software rasteriser (its GPU work competes for the cores).
+        let options = js_sys::Object::new();
+        crate::api::convert::set(&options, "willReadFrequently", &true.into());
+        let ctx: CanvasRenderingContext2d =
+            canvas.get_context_with_context_options("2d", &options).ok()??.dyn_into().ok()?;
+        let dash = js_sys::Array::of2(&4.0.into(), &3.0.into()).into();
+        let solid = js_sys::Array::new().into();
+        Some(Self { canvas, ctx, history: History::default(), css_width: 0.0, dash, solid })
+    }
+
+    /// Reads the canvas's CSS width (call before any DOM write in the frame).
+    pub fn measure(&mut self) {
+        self.css_width = f64::from(self.canvas.client_width());
+    }
+
+    /// Records a sample (every frame).
+    pub fn push(&mut self, sample: Sample) {
+        self.history.push(sample);
+    }
+
+    /// The recorded history.
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Redraws the three panes.
+    pub fn draw(&mut self) {
+        if self.css_width < 1.0 {
+            return; // hidden (collapsed panel)
+        }
+        let dpr = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
+        let (width, height) = ((self.css_width * dpr).round() as u32, (CSS_HEIGHT * dpr).round() as u32);
+        if self.canvas.width() != width || self.canvas.height() != height {
+            self.canvas.set_width(width);
+            self.canvas.set_height(height);
+        }
+        let ctx = &self.ctx;
+        ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0).ok();
+        ctx.clear_rect(0.0, 0.0, self.css_width, CSS_HEIGHT);
+        ctx.set_font("10px system-ui, sans-serif");
+        ctx.set_text_baseline("top");
+        let pane_h = CSS_HEIGHT / PANES as f64;
+        let area = |k: usize| Area {
+            x: LEFT,
+            y: k as f64 * pane_h + TITLE,
+            w: self.css_width - LEFT - 4.0,
+            h: pane_h - TITLE - 8.0,
+        };
+        let t_end = self.history.last().map_or(WINDOW, |s| s.time.max(WINDOW));
+        let span = (t_end - WINDOW, t_end);
+        self.torque_pane(area(0), span);
+        self.distance_pane(area(1), span);
+        self.sigma_pane(area(2), span);
+    }
+
+    fn frame(&self, a: Area, title: &[(&str, &str)], top: f64) {
+        let ctx = &self.ctx;
+        ctx.set_stroke_style_str(GRID_COLOUR);
+        ctx.set_line_width(1.0);
+        ctx.stroke_rect(a.x, a.y, a.w, a.h);
+        let mut x = a.x;
+        for (text, colour) in title {
+            ctx.set_fill_style_str(colour);
+            ctx.fill_text(text, x, a.y - TITLE + 1.0).ok();
+            x += ctx.measure_text(text).map_or(40.0, |m| m.width()) + 6.0;
+        }
+        ctx.set_fill_style_str(TEXT_COLOUR);
+        ctx.fill_text(&format_axis(top), 2.0, a.y).ok();
+        ctx.fill_text("0", 2.0, a.y + a.h - 10.0).ok();
+    }
+
+    /// Strokes one series (decimated to about one point per pixel column).
+    fn series(&self, a: Area, span: (f64, f64), top: f64, colour: &str, value: impl Fn(&Sample) -> f64) {
+        let ctx = &self.ctx;
+        let n = self.history.len();
+        if n < 2 {
+            return;
+        }
+        let every = (n as f64 / a.w).ceil().max(1.0) as usize;
+        ctx.set_stroke_style_str(colour);
+        ctx.set_line_width(1.25);
+        ctx.begin_path();
+        let mut first = true;
+        for (i, s) in self.history.samples().enumerate() {
+            if i % every != 0 && i != n - 1 {
+                continue;
+            }
+            let x = a.x + (s.time - span.0) / WINDOW * a.w;
+            let y = a.y + a.h * (1.0 - (value(s) / top).clamp(0.0, 1.0));
+            if first {
+                ctx.move_to(x, y);
+                first = false;
+            } else {
+                ctx.line_to(x, y);
+            }
+        }
+        ctx.stroke();
+    }
+
+    fn largest(&self, value: impl Fn(&Sample) -> f64) -> f64 {
+        self.history.samples().map(value).fold(0.0, f64::max)
+    }
+
+    fn torque_pane(&self, a: Area, span: (f64, f64)) {
+        let peak = self.largest(|s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
+        let top = nice_top(peak.max(1.2));
+        let labels: Vec<(String, &str)> = (0..6).map(|i| (format!("τ{}", i + 1), JOINT_COLOURS[i])).collect();
+        let mut title: Vec<(&str, &str)> = vec![("|τ| / limit", TEXT_COLOUR)];
+        title.extend(labels.iter().map(|(t, c)| (t.as_str(), *c)));
+        self.frame(a, &title, top);
+        // The limit.
+        let ctx = &self.ctx;
+        let y = a.y + a.h * (1.0 - 1.0 / top);
+        ctx.set_stroke_style_str(LIMIT_COLOUR);
+        ctx.set_line_dash(&self.dash).ok();
+        ctx.begin_path();
+        ctx.move_to(a.x, y);
+        ctx.line_to(a.x + a.w, y);
+        ctx.stroke();
+        ctx.set_line_dash(&self.solid).ok();
+        for (i, colour) in JOINT_COLOURS.iter().enumerate() {
+            self.series(a, span, top, colour, |s| s.torque_ratio[i]);
+        }
+    }
+
+    fn distance_pane(&self, a: Area, span: (f64, f64)) {
+        let top = nice_top(self.largest(|s| s.position_error.max(s.orientation_error)).max(0.01));
+        self.frame(
+            a,
+            &[
+                ("distance to goal", TEXT_COLOUR),
+                ("position [m]", POSITION_COLOUR),
+                ("angle [rad]", ORIENTATION_COLOUR),
+            ],
+            top,
+        );
+        self.series(a, span, top, POSITION_COLOUR, |s| s.position_error);
+        self.series(a, span, top, ORIENTATION_COLOUR, |s| s.orientation_error);
+    }
+
+    fn sigma_pane(&self, a: Area, span: (f64, f64)) {
+        let top = nice_top(self.largest(|s| s.sigma_min).max(0.05));
+        let ctx = &self.ctx;
+        // The lock periods, shaded: each lock in its own third of the height so overlaps stay visible.
+        for (k, colour) in LOCK_COLOURS.iter().enumerate() {
+            ctx.set_fill_style_str(colour);
+            for (t0, t1) in self.history.lock_spans(k) {
+                let x0 = a.x + ((t0 - span.0) / WINDOW).max(0.0) * a.w;
+                let x1 = a.x + ((t1 - span.0) / WINDOW).max(0.0) * a.w;
+                ctx.fill_rect(x0, a.y + a.h * k as f64 / 3.0, (x1 - x0).max(1.0), a.h / 3.0);
+            }
+        }
+        self.frame(
+            a,
+            &[
+                ("σmin(J)", SIGMA_COLOUR),
+                ("head", "#f040d8"),
+                ("elbow", "#ff8c1a"),
+                ("wrist", "#1ad8ff"),
+                ("lock on", TEXT_COLOUR),
+            ],
+            top,
+        );
+        self.series(a, span, top, SIGMA_COLOUR, |s| s.sigma_min);
+    }
+}
+
+/// A round axis maximum at or above `x` (1, 2 or 5 times a power of ten).
+fn nice_top(x: f64) -> f64 {
+    let p = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * p).find(|t| *t >= x * 0.999_999).unwrap_or(10.0 * p)
+}
+
+/// An axis maximum as short text (`nice_top`'s values, without binary noise).
+fn format_axis(x: f64) -> String {
+    format!("{}", (x * 1e6).round() / 1e6)
+}
