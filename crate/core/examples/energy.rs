@@ -2,7 +2,8 @@
 //! semi-implicit Euler integrator, at several servo rates (`cargo xtask bench` runs it).
 use puma_core::model::dynamics::{gravity_torque, mass_matrix_with_rotors};
 use puma_core::model::puma560::{Q_MAX, Q_MIN};
-use puma_core::sim::{Dynamics, State, integrate};
+use puma_core::model::tick::Dynamics;
+use puma_core::sim::{State, integrate};
 use puma_core::{Joints, Kinematics};
 
 fn kinetic(s: &State) -> f64 {
@@ -20,7 +21,7 @@ fn main() {
             let e0 = kinetic(&s);
             let (mut worst, mut stop) = (0.0f64, false);
             for _ in 0..(10.0 * rate) as usize {
-                let d = Dynamics::new(&s, true);
+                let d = Dynamics::new(&s.q, &s.dq, true);
                 s = integrate(&s, &d, &gravity_torque(&d.kin), 1.0 / rate).unwrap();
                 worst = worst.max(((kinetic(&s) - e0) / e0).abs());
                 stop |= (0..6).any(|i| s.q[i] > Q_MAX[i] || s.q[i] < Q_MIN[i]);

@@ -1,8 +1,12 @@
-//! Invalid input from a user or from JavaScript: an error value carrying the offending numbers.
+//! Invalid input from a user or from JavaScript: an error value carrying the offending numbers, and the
+//! checks that produce it.
 //!
 //! Turned into a JavaScript `Error` exactly once, at the `api` boundary, which prefixes the function name.
 
+use crate::math::{Joints, Vec3};
+use crate::model::puma560::{Q_MAX, Q_MIN};
 use core::fmt;
+use nalgebra::{Quaternion, UnitQuaternion};
 
 /// What was wrong with one argument; the `Display` form names the argument and what was allowed.
 #[derive(Clone, Debug, PartialEq)]
@@ -97,4 +101,45 @@ pub fn check_range(
     } else {
         Ok(value)
     }
+}
+
+/// Goal positions are accepted within this box around the base [m] (goals beyond reach are allowed).
+pub const GOAL_POSITION_RANGE: f64 = 3.0;
+/// Joint goals are accepted within ±2π (goals beyond the joint limits are allowed; the stops hold).
+pub const JOINT_GOAL_RANGE: f64 = core::f64::consts::TAU;
+/// Checks a goal position against the accepted box (`arg` names it in the error).
+pub fn check_goal_position(arg: &'static str, p: &Vec3) -> Result<(), InputError> {
+    for i in 0..3 {
+        check_range(arg, Some(i), p[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
+    }
+    Ok(())
+}
+
+/// Checks a joint goal against ±`JOINT_GOAL_RANGE` (`arg` names it in the error).
+pub fn check_joint_goal(arg: &'static str, q: &Joints) -> Result<(), InputError> {
+    for i in 0..6 {
+        check_range(arg, Some(i), q[i], -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)?;
+    }
+    Ok(())
+}
+
+/// The rotation of the quaternion `[w, x, y, z]`, normalised; an error for a zero or non-finite one.
+pub fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Result<UnitQuaternion<f64>, InputError> {
+    let q = Quaternion::new(w, x, y, z);
+    let norm = q.norm();
+    if !norm.is_finite() || norm < 1e-9 {
+        return Err(InputError::Invalid {
+            arg: "orientation",
+            reason: format!("[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"),
+        });
+    }
+    Ok(UnitQuaternion::from_quaternion(q))
+}
+
+/// Checks that a joint vector lies within the limits (for `reset`).
+pub fn check_within_limits(arg: &'static str, q: &Joints) -> Result<(), InputError> {
+    for i in 0..6 {
+        check_range(arg, Some(i), q[i], Q_MIN[i], Q_MAX[i])?;
+    }
+    Ok(())
 }

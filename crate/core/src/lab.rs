@@ -1,25 +1,23 @@
 //! `Lab`: settings, simulator and controller together; what the JavaScript `Lab` class wraps.
 
 use crate::control::Pose;
+use crate::control::detection::{Detection, Locks, Weights};
+use crate::control::gains::Gains;
+use crate::control::handler::LabSolution;
 use crate::control::modes::{Mode, Target, command};
-use crate::control::singularity::{Locks, Weights};
 use crate::control::trajectory::Trajectory;
-use crate::error::{InputError, check_range};
+use crate::error::{InputError, check_goal_position, check_joint_goal, check_within_limits, unit_quaternion};
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
-use crate::model::puma560::{Q_MAX, Q_MIN, ready_pose};
-use crate::model::singularity::SingularityFunctions;
+use crate::model::puma560::ready_pose;
+use crate::model::singularity_functions::SingularityFunctions;
+use crate::model::tick::Dynamics;
 use crate::push::Push;
 use crate::settings::Settings;
-use crate::sim::{Dynamics, State, integrate};
-use nalgebra::{Quaternion, UnitQuaternion};
+use crate::sim::{State, integrate};
 
 /// The mode a new lab starts in: it holds the home pose still (decoupled joint hold).
 pub const DEFAULT_MODE: Mode = Mode::JHold;
-/// Goal positions are accepted within this box around the base [m] (goals beyond reach are allowed).
-pub const GOAL_POSITION_RANGE: f64 = 3.0;
-/// Joint goals are accepted within ±2π (goals beyond the joint limits are allowed; the stops hold).
-pub const JOINT_GOAL_RANGE: f64 = core::f64::consts::TAU;
 /// The most ticks one `step` call runs (a minute of simulated time at 10 kHz).
 pub const MAX_STEP_TICKS: u32 = 600_000;
 
@@ -66,43 +64,6 @@ pub struct Lab {
     preset: Option<&'static str>,
     /// The spring pushing the arm, while a link is grabbed.
     push: Option<Push>,
-}
-
-/// Checks a goal position against the accepted box (`arg` names it in the error).
-pub fn check_goal_position(arg: &'static str, p: &Vec3) -> Result<(), InputError> {
-    for i in 0..3 {
-        check_range(arg, Some(i), p[i], -GOAL_POSITION_RANGE, GOAL_POSITION_RANGE)?;
-    }
-    Ok(())
-}
-
-/// Checks a joint goal against ±`JOINT_GOAL_RANGE` (`arg` names it in the error).
-pub fn check_joint_goal(arg: &'static str, q: &Joints) -> Result<(), InputError> {
-    for i in 0..6 {
-        check_range(arg, Some(i), q[i], -JOINT_GOAL_RANGE, JOINT_GOAL_RANGE)?;
-    }
-    Ok(())
-}
-
-/// The rotation of the quaternion `[w, x, y, z]`, normalised; an error for a zero or non-finite one.
-pub fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Result<UnitQuaternion<f64>, InputError> {
-    let q = Quaternion::new(w, x, y, z);
-    let norm = q.norm();
-    if !norm.is_finite() || norm < 1e-9 {
-        return Err(InputError::Invalid {
-            arg: "orientation",
-            reason: format!("[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"),
-        });
-    }
-    Ok(UnitQuaternion::from_quaternion(q))
-}
-
-/// Checks that a joint vector lies within the limits (for `reset`).
-fn check_within_limits(arg: &'static str, q: &Joints) -> Result<(), InputError> {
-    for i in 0..6 {
-        check_range(arg, Some(i), q[i], Q_MIN[i], Q_MAX[i])?;
-    }
-    Ok(())
 }
 
 impl Lab {
@@ -156,7 +117,7 @@ impl Lab {
         self.joint_goal = q;
         self.goal = pose;
         self.detect_locks();
-        let d = Dynamics::new(&self.state, self.settings.rotor_inertia);
+        let d = Dynamics::new(&self.state.q, &self.state.dq, self.settings.rotor_inertia);
         self.tau = d.b_plus_g;
         self.tau_commanded = d.b_plus_g;
         self.torque_ratio_peak = 0.0;
@@ -256,7 +217,7 @@ impl Lab {
     /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
     fn tick(&mut self) -> bool {
         let s = self.settings;
-        let d = Dynamics::new(&self.state, s.rotor_inertia);
+        let d = Dynamics::new(&self.state.q, &self.state.dq, s.rotor_inertia);
         let functions = SingularityFunctions::of(&d.kin);
         let locks = self.locks.update(&functions, &s.singularity_bound);
         let weights = Weights::new(&functions, &s.singularity_bound);
@@ -273,7 +234,16 @@ impl Lab {
                 Target::Trajectory(&sample, &self.goal)
             }
         };
-        let tau_commanded = command(self.mode, &d, target, &s, &locks, &weights);
+        let detection = Detection { locks, weights };
+        let tau_commanded =
+            match command(self.mode, &d, target, &Gains::from(&s), &detection, &mut LabSolution) {
+                Ok(tau) => tau,
+                Err(failure) => {
+                    self.diverged = true;
+                    self.message = format!("stopped at t = {:.3} s: {failure}", self.state.time);
+                    return false;
+                }
+            };
         let tau = if s.torque_limit {
             tau_commanded.zip_map(&s.torque_limits, |t, limit| t.clamp(-limit, limit))
         } else {

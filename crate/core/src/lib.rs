@@ -23,5 +23,5 @@ pub mod sim;
 pub use lab::{Lab, LabState};
 pub use math::{Jacobian, Joints, MassMatrix, Transform, Vec3};
 pub use model::kinematics::Kinematics;
-pub use model::singularity::SingularityFunctions;
+pub use model::singularity_functions::SingularityFunctions;
 pub use settings::Settings;

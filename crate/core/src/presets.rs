@@ -2,11 +2,11 @@
 //! along the singular directions, plus one far from every singularity. The page offers them as buttons.
 
 use crate::control::Pose;
-use crate::control::singularity::SingularDirections;
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{elbow_straight_angle, ready_pose};
-pub use crate::model::singularity::head_lock_q2;
+use crate::model::singularity_functions::SingularDirections;
+pub use crate::model::singularity_functions::head_lock_q2;
 use nalgebra::UnitQuaternion;
 
 /// One scenario: reset to `q0`, `goto` mode, goal `goal`.

@@ -4,8 +4,8 @@
 //! `DAMPING_TIME` keeps a floating arm from swinging about the target forever. It is an external force:
 //! not part of the motors' torque, and no torque limit applies to it.
 
+use crate::error::check_goal_position;
 use crate::error::{InputError, check_range};
-use crate::lab::check_goal_position;
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 

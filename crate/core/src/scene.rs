@@ -4,11 +4,12 @@
 //! frame); the renderer only turns it into GPU buffers. Sizes are proportioned from the model's lengths.
 
 use crate::control::Pose;
-use crate::control::singularity::{Locks, SingularDirections};
+use crate::control::detection::Locks;
 use crate::gizmo::{Gizmo, Handle, PLANE, RING};
 use crate::math::{Joints, Mat3, Transform, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{D2, D3};
+use crate::model::singularity_functions::SingularDirections;
 
 /// Height of the floor below the base frame's origin (the PUMA 560 pedestal's shoulder height) [m].
 pub const FLOOR_HEIGHT: f64 = -0.6604;

@@ -4,7 +4,8 @@
 
 use crate::control::Pose;
 use crate::control::modes::Mode;
-use crate::lab::{Lab, check_goal_position, check_joint_goal, unit_quaternion};
+use crate::error::{check_goal_position, check_joint_goal, unit_quaternion};
+use crate::lab::Lab;
 use crate::math::{Joints, Vec3};
 use crate::settings::{Access, FIELDS, Settings, field};
 use nalgebra::UnitQuaternion;

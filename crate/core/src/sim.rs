@@ -1,16 +1,14 @@
 //! The simulator: state (q, q̇, t), the model quantities of one servo tick, forward dynamics
 //! q̈ = A⁻¹(τ − b − G), semi-implicit Euler integration, joint stops, and the divergence guard.
 //!
-//! Pipeline per tick (MuJoCo's order): position and velocity stage (`Dynamics::new`: kinematics, J, A, its
-//! Cholesky factor, b + G), control (the caller's τ), actuation (torque clamp), acceleration (A⁻¹ with the
-//! joint-stop torques), integration. The controller and the integrator share one `Dynamics`, so A, b, G
-//! and J are computed once per tick.
+//! Pipeline per tick (MuJoCo's order): position and velocity stage (`model::tick::Dynamics::new`:
+//! kinematics, J, A, its Cholesky factor, b + G), control (the caller's τ), actuation (torque clamp),
+//! acceleration (A⁻¹ with the joint-stop torques), integration. The controller and the integrator share
+//! one `Dynamics`, so A, b, G and J are computed once per tick.
 
-use crate::math::{Jacobian, Joints, MassMatrix};
-use crate::model::dynamics::{coriolis_and_gravity, gravity_torque, mass_matrix, mass_matrix_with_rotors};
-use crate::model::kinematics::Kinematics;
+use crate::math::{Joints, MassMatrix};
 use crate::model::puma560::{DOF, Q_MAX, Q_MIN};
-use nalgebra::{Cholesky, Const, Vector6};
+use crate::model::tick::Dynamics;
 
 /// The arm's state: joint angles [rad], rates [rad/s] and simulated time [s].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,60 +16,6 @@ pub struct State {
     pub q: Joints,
     pub dq: Joints,
     pub time: f64,
-}
-
-/// The model at one state: everything the controller and the integrator read during a tick.
-#[derive(Clone, Copy, Debug)]
-pub struct Dynamics {
-    pub q: Joints,
-    pub dq: Joints,
-    pub kin: Kinematics,
-    /// A(q), with the rotor inertia when it is on [kg·m²].
-    pub a: MassMatrix,
-    a_factor: Cholesky<f64, Const<6>>,
-    /// b(q, q̇) + G(q) [N·m].
-    pub b_plus_g: Joints,
-    /// The wrist-centre Jacobian.
-    pub j: Jacobian,
-}
-
-impl Dynamics {
-    /// Computes the model at `state`; `rotors` adds G²·Jm to A.
-    pub fn new(state: &State, rotors: bool) -> Self {
-        let kin = Kinematics::new(&state.q);
-        let a = if rotors { mass_matrix_with_rotors(&kin) } else { mass_matrix(&kin) };
-        // A is symmetric positive definite everywhere (tested over the whole joint range).
-        let a_factor = a.cholesky().expect("A(q) is positive definite");
-        Self {
-            q: state.q,
-            dq: state.dq,
-            kin,
-            a,
-            a_factor,
-            b_plus_g: coriolis_and_gravity(&kin, &state.dq),
-            j: kin.jacobian(),
-        }
-    }
-
-    /// A⁻¹ x, by the Cholesky factor.
-    pub fn solve_a(&self, x: &Joints) -> Joints {
-        self.a_factor.solve(x)
-    }
-
-    /// A⁻¹ M for a 6-column matrix M.
-    pub fn solve_a_matrix(&self, m: &Jacobian) -> Jacobian {
-        self.a_factor.solve(m)
-    }
-
-    /// G(q) alone (one more RNEA pass; only the modes without dynamic decoupling need it).
-    pub fn gravity(&self) -> Joints {
-        gravity_torque(&self.kin)
-    }
-
-    /// The wrist centre's twist ẋ = J q̇ = [v; ω].
-    pub fn twist(&self) -> Vector6<f64> {
-        self.j * self.dq
-    }
 }
 
 /// Natural frequency of the joint stops [rad/s]: stiff next to the controller (√400 = 20 rad/s), and

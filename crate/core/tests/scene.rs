@@ -53,7 +53,7 @@ fn camera_projects_the_target_to_the_centre_and_up_is_up() {
 #[dual_test]
 fn overlays_draw_the_gizmo_at_the_goal_the_ghost_and_one_marker_per_lock() {
     use puma_core::control::Pose;
-    use puma_core::control::singularity::Locks;
+    use puma_core::control::detection::Locks;
     use puma_core::gizmo::Gizmo;
     use puma_core::scene::{GizmoView, HEAD_COLOR, Overlays, Scene, WRIST_COLOR};
     let q = puma_core::model::puma560::ready_pose();

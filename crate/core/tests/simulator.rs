@@ -9,7 +9,8 @@ use common::dual_test;
 use puma_core::control::modes::Mode;
 use puma_core::model::dynamics::{gravity_torque, mass_matrix_with_rotors};
 use puma_core::model::puma560::{Q_MAX, Q_MIN};
-use puma_core::sim::{Dynamics, STOP_MARGIN, State, integrate};
+use puma_core::model::tick::Dynamics;
+use puma_core::sim::{STOP_MARGIN, State, integrate};
 use puma_core::{Joints, Kinematics, Lab, Settings};
 
 fn kinetic_energy(state: &State) -> f64 {
@@ -23,7 +24,7 @@ fn energy_drift(rate: f64, qd0: Joints) -> (f64, f64) {
     let e0 = kinetic_energy(&state);
     let (mut worst, dt) = (0.0f64, 1.0 / rate);
     for _ in 0..(10.0 * rate) as usize {
-        let d = Dynamics::new(&state, true);
+        let d = Dynamics::new(&state.q, &state.dq, true);
         let tau = gravity_torque(&d.kin);
         state = integrate(&state, &d, &tau, dt).expect("free motion does not diverge");
         worst = worst.max((kinetic_energy(&state) - e0).abs() / e0);

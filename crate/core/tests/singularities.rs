@@ -6,7 +6,9 @@ mod common;
 use common::{Rng, dual_test};
 use nalgebra::{SVD, Vector6};
 use puma_core::model::puma560::{elbow_straight_angle, ready_pose};
-use puma_core::model::singularity::{elbow_direction, head_direction, head_lock_q2, wrist_direction};
+use puma_core::model::singularity_functions::{
+    elbow_direction, head_direction, head_lock_q2, wrist_direction,
+};
 use puma_core::{Joints, Kinematics, SingularityFunctions};
 
 #[dual_test]
@@ -46,7 +48,7 @@ fn head_lock_direction_is_y1() {
         let p = kin.p_wrist_in_base();
         assert!(p.xy().norm() - 0.1501 < 1e-9, "wrist centre not over the base: {p:?}");
         let y1 = head_direction(&q);
-        let frame_axis = puma_core::control::singularity::SingularDirections::new(&kin).head;
+        let frame_axis = puma_core::model::singularity_functions::SingularDirections::new(&kin).head;
         assert!((y1 - frame_axis).norm() < 1e-15, "y1 from q1 and frame 1's y axis differ");
         let u = Vector6::new(y1.x, y1.y, y1.z, 0.0, 0.0, 0.0);
         assert!(residual(&kin, &u) < 1e-12, "y1ᵀJ = {:e} at {q:?}", residual(&kin, &u));

@@ -7,14 +7,16 @@ mod common;
 
 use common::{Rng, dual_test};
 use nalgebra::{SVD, Vector6};
+use puma_core::control::detection::Locks;
+use puma_core::control::gains::Gains;
+use puma_core::control::get_escape_torque::get_escape_torque;
+use puma_core::control::get_nonsingular_selection::get_nonsingular_selection;
 use puma_core::control::modes::Mode;
 use puma_core::control::orientation::orientation_error;
-use puma_core::control::singularity::{
-    Locks, SingularDirections, get_escape_torque, get_nonsingular_selection,
-};
 use puma_core::model::puma560::{Q_MAX, Q_MIN, elbow_straight_angle};
+use puma_core::model::singularity_functions::SingularDirections;
+use puma_core::model::tick::Dynamics;
 use puma_core::presets::{head_lock_q2, presets};
-use puma_core::sim::{Dynamics, State};
 use puma_core::{Joints, Kinematics, Lab, Settings, SingularityFunctions};
 
 fn all_combinations() -> impl Iterator<Item = Locks> {
@@ -70,8 +72,8 @@ fn selection_matrix_for_all_eight_combinations() {
 }
 
 fn escape_acceleration(q: Joints, dx: Vector6<f64>, locks: Locks) -> Joints {
-    let d = Dynamics::new(&State { q, dq: Joints::zeros(), time: 0.0 }, true);
-    d.solve_a(&get_escape_torque(&d, &dx, &locks, &Settings::default()))
+    let d = Dynamics::new(&q, &Joints::zeros(), true);
+    d.solve_a(&get_escape_torque(&d, &dx, &locks, &Gains::from(&Settings::default()).joint))
 }
 
 #[dual_test]
@@ -264,7 +266,7 @@ fn random_starts_near_singularities_never_diverge_and_mostly_arrive() {
             let t =
                 Joints::from_fn(|i, _| (q[i] + rng.range(-0.5, 0.5)).clamp(Q_MIN[i] + 0.1, Q_MAX[i] - 0.1));
             let f = SingularityFunctions::new(&t);
-            let band = 1.0 + puma_core::control::singularity::BLEND_BAND;
+            let band = 1.0 + puma_core::control::detection::BLEND_BAND;
             if f.head.abs() > band * bound.head
                 && f.elbow.abs() > band * bound.elbow
                 && f.wrist.abs() > band * bound.wrist

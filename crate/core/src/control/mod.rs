@@ -1,10 +1,21 @@
-//! The lab's controllers: one small function per mode, OpDynamics, orientation error, trajectories and
-//! singularity detection.
+//! The lab's controllers, in the handout's terms.
+//!
+//! - `detection`: the lock flags (with hysteresis) and blend weights from the singularity functions.
+//! - `get_nonsingular_selection`, `get_escape_torque`, `op_dynamics`: the handout's three functions.
+//! - `handler`: the trait they sit behind, with the lab's own solution as its implementation.
+//! - `laws`: the joint and operational-space laws (PD, velocity saturation, tracking) that the modes and
+//!   the escape torque share; `gains`: what they read from the settings.
+//! - `modes`: one small arm per mode; `orientation`, `trajectory`: their helpers.
 
+pub mod detection;
+pub mod gains;
+pub mod get_escape_torque;
+pub mod get_nonsingular_selection;
+pub mod handler;
+pub mod laws;
 pub mod modes;
 pub mod op_dynamics;
 pub mod orientation;
-pub mod singularity;
 pub mod trajectory;
 
 use crate::math::Vec3;

@@ -1,10 +1,12 @@
-//! OpDynamics: the one function every dynamically decoupled operational-space mode calls to turn the
-//! desired acceleration f′ of the wrist centre into joint torques (the handout's `OpDynamics`).
+//! OpDynamics (handout): the laws that turn the desired acceleration f′ of the wrist centre into joint
+//! torques. The plain law, the handout's singular law for one set of locks (equations (1)–(3)) from a
+//! given S and Γ0, and the blend of the laws across the lock bands. Which law runs at a tick, and where S
+//! and Γ0 come from, is the `SingularityHandler`'s choice (`handler.rs`).
 
-use super::singularity::{Locks, Weights, get_escape_torque, get_nonsingular_selection};
+use super::detection::{Locks, Weights};
+use super::get_nonsingular_selection::Selection;
 use crate::math::{Joints, Mat3};
-use crate::settings::Settings;
-use crate::sim::Dynamics;
+use crate::model::tick::Dynamics;
 use nalgebra::{Matrix6, Vector6};
 
 /// The 3×3 inverse, or the pseudo-inverse when the block is singular to working precision.
@@ -40,7 +42,7 @@ pub fn op_dynamics_plain(d: &Dynamics, f_prime: &Vector6<f64>, bias: &Vector6<f6
     d.a * solve_jacobian(d, &(f_prime - bias)) + d.b_plus_g
 }
 
-/// The handout's singular law for the active `locks` (equations (1)–(3)):
+/// The handout's singular law for the locks that `selection` removes (equations (1)–(3)):
 ///
 /// J_r = S J (1), Λ_r = (J_r A⁻¹ J_rᵀ)⁻¹ (2),
 /// τ = J_rᵀ Λ_r S (f′ − J̇ q̇) + (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 + b + G (3, with the Coriolis terms kept).
@@ -53,12 +55,10 @@ pub fn op_dynamics_singular(
     d: &Dynamics,
     f_prime: &Vector6<f64>,
     bias: &Vector6<f64>,
-    dx: &Vector6<f64>,
-    settings: &Settings,
-    locks: &Locks,
+    selection: &Selection,
+    gamma_0: &Joints,
 ) -> Joints {
     // (1) The reduced Jacobian, padded to 6×6 with zero rows past n′.
-    let selection = get_nonsingular_selection(&d.kin, locks);
     let j_r = selection.s * d.j;
     // (2) Λ_r: invert J_r A⁻¹ J_rᵀ on its n′×n′ block (the padding's identity keeps the 6×6 invertible
     // and touches nothing, since every padded row of J_r and S is zero).
@@ -73,50 +73,20 @@ pub fn op_dynamics_singular(
         None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
     };
     // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
-    let gamma_0 = get_escape_torque(d, dx, locks, settings);
     let task = lambda_r * (selection.s * (f_prime - bias));
     // (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 = Γ0 − J_rᵀ Λ_r (J_r A⁻¹ Γ0), and J_r A⁻¹ = (A⁻¹ J_rᵀ)ᵀ.
     let null_space_part = gamma_0 - j_r.transpose() * (lambda_r * (a_inv_j_r_t.transpose() * gamma_0));
     j_r.transpose() * task + null_space_part + d.b_plus_g
 }
 
-/// OpDynamics(f′): the torque for a desired wrist-centre acceleration f′ [m/s²; rad/s²], used by every
-/// dynamically decoupled operational-space mode (`hold`, `goto`, `track`). `dx` is the pose error to the
-/// goal [m; rad], from which the escape torque picks its direction (see `get_escape_torque`).
-///
-/// - `singularityHandling` off: the plain law, everywhere.
-/// - On, `singularityBlend` off: the handout's switching law. The plain law while no lock flag is set,
-///   else the singular law for the set flags.
-/// - On, blend on (the default): the laws of every subset of locks, blended multilinearly by each lock's
-///   continuous weight (0 outside its band, 1 inside its bound), so the torque never jumps when a flag
-///   switches. Outside every band this is the plain law, bit for bit.
-pub fn op_dynamics(
-    d: &Dynamics,
-    f_prime: &Vector6<f64>,
-    dx: &Vector6<f64>,
-    settings: &Settings,
-    locks: &Locks,
-    weights: &Weights,
-) -> Joints {
-    // J̇ q̇ once per tick, however many laws are blended.
-    let bias = d.kin.bias_acceleration(&d.dq);
-    if !settings.singularity_handling {
-        return op_dynamics_plain(d, f_prime, &bias);
-    }
-    if !settings.singularity_blend {
-        return if locks.count() == 0 {
-            op_dynamics_plain(d, f_prime, &bias)
-        } else {
-            op_dynamics_singular(d, f_prime, &bias, dx, settings, locks)
-        };
-    }
+/// The blend of the laws of every subset of locks (the lab's improvement on switching at the flags):
+/// multilinear in each lock's continuous weight (0 outside its band, 1 inside its bound), so the torque
+/// never jumps when a flag switches. `law(subset)` is the law for one subset (the plain law for none).
+/// Outside every band this is the plain law, bit for bit; where every weight is 0 or 1, one law runs.
+pub fn blend<E>(weights: &Weights, mut law: impl FnMut(&Locks) -> Result<Joints, E>) -> Result<Joints, E> {
     let w = [weights.head, weights.elbow, weights.wrist];
-    if w.iter().all(|&x| x == 0.0) {
-        return op_dynamics_plain(d, f_prime, &bias);
-    }
     if w.iter().all(|&x| x == 0.0 || x == 1.0) {
-        let subset = Locks { head: w[0] == 1.0, elbow: w[1] == 1.0, wrist: w[2] == 1.0 };
-        return op_dynamics_singular(d, f_prime, &bias, dx, settings, &subset);
+        return law(&Locks { head: w[0] == 1.0, elbow: w[1] == 1.0, wrist: w[2] == 1.0 });
     }
     let mut tau = Joints::zeros();
     for bits in 0..8u8 {
@@ -125,13 +95,7 @@ pub fn op_dynamics(
         if share == 0.0 {
             continue;
         }
-        let subset = Locks { head: inside[0], elbow: inside[1], wrist: inside[2] };
-        let law = if bits == 0 {
-            op_dynamics_plain(d, f_prime, &bias)
-        } else {
-            op_dynamics_singular(d, f_prime, &bias, dx, settings, &subset)
-        };
-        tau += law * share;
+        tau += law(&Locks { head: inside[0], elbow: inside[1], wrist: inside[2] })? * share;
     }
-    tau
+    Ok(tau)
 }

@@ -23,7 +23,7 @@ pub struct Trajectory {
 
 /// The desired pose, twist and acceleration at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sample {
+pub struct TrajectorySample {
     pub position: Vec3,
     pub orientation: UnitQuaternion<f64>,
     /// [v; ω] [m/s, rad/s].
@@ -68,14 +68,14 @@ impl Trajectory {
     }
 
     /// The desired state `t` seconds after the start (held at the end after `duration`).
-    pub fn sample(&self, t: f64) -> Sample {
+    pub fn sample(&self, t: f64) -> TrajectorySample {
         let (s, ds, dds) = quintic(t / self.duration);
         let (ds, dds) = (ds / self.duration, dds / (self.duration * self.duration));
         let delta = self.end_position - self.start_position;
         let turn = UnitQuaternion::from_scaled_axis(self.axis * (self.angle * s));
         let (v, a) = (delta * ds, delta * dds);
         let (w, alpha) = (self.axis * (self.angle * ds), self.axis * (self.angle * dds));
-        Sample {
+        TrajectorySample {
             position: self.start_position + delta * s,
             orientation: turn * self.start_orientation,
             velocity: Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z),

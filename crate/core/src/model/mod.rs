@@ -1,7 +1,8 @@
-//! The PUMA 560 model: constants, kinematics, dynamics and singularity functions.
+//! The PUMA 560 model: constants, kinematics, dynamics, singularity functions and the per-tick model data.
 
 pub mod dynamics;
 pub mod kinematics;
 pub mod puma560;
-pub mod singularity;
+pub mod singularity_functions;
+pub mod tick;
 pub mod workspace;

@@ -181,7 +181,7 @@ pub fn state_object(lab: &Lab) -> Object {
     set(&locks, "elbow", &s.singularities.elbow.into());
     set(&locks, "wrist", &s.singularities.wrist.into());
     set(&out, "singularities", &locks);
-    let f = puma_core::model::singularity::SingularityFunctions::new(&s.q);
+    let f = puma_core::model::singularity_functions::SingularityFunctions::new(&s.q);
     let measures = Object::new();
     set(&measures, "head", &f.head.into());
     set(&measures, "elbow", &f.elbow.into());

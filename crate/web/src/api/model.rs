@@ -6,7 +6,7 @@ use puma_core::math::Joints;
 use puma_core::model::dynamics::{coriolis_torque, gravity_torque, mass_matrix};
 use puma_core::model::kinematics::Kinematics;
 use puma_core::model::puma560::ROTOR_INERTIA;
-use puma_core::model::singularity::SingularityFunctions;
+use puma_core::model::singularity_functions::SingularityFunctions;
 use wasm_bindgen::prelude::*;
 
 /// The PUMA 560 model at joint angles `q` [rad] and rates `qd` [rad/s] (default zeros): positions,

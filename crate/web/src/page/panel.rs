@@ -5,7 +5,7 @@
 use puma_core::control::modes::Mode;
 use puma_core::lab::Lab;
 use puma_core::model::puma560::{Q_MAX, Q_MIN};
-use puma_core::model::singularity::SingularityFunctions;
+use puma_core::model::singularity_functions::SingularityFunctions;
 use puma_core::settings::{Field, Settings};
 use std::cell::RefCell;
 use std::rc::Rc;

@@ -44,6 +44,23 @@ impl SingularityFunctions {
     }
 }
 
+/// The singular directions at `kin`, in the base frame: head y1 and elbow p/|p| (linear), wrist x4
+/// (angular).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SingularDirections {
+    pub head: Vec3,
+    pub elbow: Vec3,
+    pub wrist: Vec3,
+}
+
+impl SingularDirections {
+    /// The directions at `kin`: head y1 (frame 1's y axis, (−s1, c1, 0)), elbow from the wrist centre,
+    /// wrist x4.
+    pub fn new(kin: &Kinematics) -> Self {
+        Self { head: kin.base_from_link[0].axis(1), elbow: elbow_direction(kin), wrist: wrist_direction(kin) }
+    }
+}
+
 /// Head lock's singular direction: the y1 axis (−s1, c1, 0), linear.
 pub fn head_direction(q: &Joints) -> Vec3 {
     let (s1, c1) = q[0].sin_cos();

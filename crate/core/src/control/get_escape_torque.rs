@@ -1,149 +1,16 @@
-//! Singularity detection (the handout's `gv.singularities`): which locks the controller considers itself
-//! in, from the three singularity functions against `singularityBound`, with hysteresis.
+//! `GetEscapeTorque` (handout): the joint torque Γ0 that moves the arm out of its locks, toward a
+//! configuration where the goal's component along each singular direction can be reached. The caller
+//! projects it into the null space of the task (OpDynamics), so it never disturbs the n′ directions.
 
-use crate::model::singularity::SingularityFunctions;
-use crate::settings::{HYSTERESIS, SingularityBound};
-
-/// The three lock flags.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Locks {
-    pub head: bool,
-    pub elbow: bool,
-    pub wrist: bool,
-}
-
-fn flag(was: bool, value: f64, bound: f64) -> bool {
-    if was { value.abs() <= bound * (1.0 + HYSTERESIS) } else { value.abs() < bound }
-}
-
-impl Locks {
-    /// The flags after one tick: a lock turns on below its bound and off only above the hysteresis band.
-    pub fn update(&self, f: &SingularityFunctions, bound: &SingularityBound) -> Self {
-        Self {
-            head: flag(self.head, f.head, bound.head),
-            elbow: flag(self.elbow, f.elbow, bound.elbow),
-            wrist: flag(self.wrist, f.wrist, bound.wrist),
-        }
-    }
-
-    /// The flags from scratch (no history), as after a reset.
-    pub fn detect(f: &SingularityFunctions, bound: &SingularityBound) -> Self {
-        Self::default().update(f, bound)
-    }
-
-    /// The number of active locks (6 − n′).
-    pub fn count(&self) -> usize {
-        usize::from(self.head) + usize::from(self.elbow) + usize::from(self.wrist)
-    }
-}
-
-use crate::math::{Joints, Vec3};
+use super::detection::Locks;
+use super::gains::JointGains;
+use super::laws::joint_velocity_saturated;
+use crate::math::Joints;
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
-use crate::model::singularity::{elbow_direction, wrist_direction};
-use crate::settings::Settings;
-use crate::sim::Dynamics;
-use nalgebra::{Matrix6, Vector6};
-
-/// How far above each bound the blend band reaches, relative to the bound: a lock's weight goes from 0
-/// at (1 + BLEND_BAND) · bound to 1 at the bound, and is 1 everywhere inside.
-pub const BLEND_BAND: f64 = 0.5;
-
-/// Continuous weights in [0, 1] of the three locks, from the singularity measures (C¹ smoothstep).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Weights {
-    pub head: f64,
-    pub elbow: f64,
-    pub wrist: f64,
-}
-
-fn weight(value: f64, bound: f64) -> f64 {
-    let t = ((1.0 + BLEND_BAND) * bound - value.abs()) / (BLEND_BAND * bound);
-    let t = t.clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
-}
-
-impl Weights {
-    /// The weights at the functions `f`.
-    pub fn new(f: &SingularityFunctions, bound: &SingularityBound) -> Self {
-        Self {
-            head: weight(f.head, bound.head),
-            elbow: weight(f.elbow, bound.elbow),
-            wrist: weight(f.wrist, bound.wrist),
-        }
-    }
-}
-
-/// An n′×6 selection matrix, stored as a 6×6 whose rows past `rows` are zero.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Selection {
-    pub s: Matrix6<f64>,
-    /// n′ = 6 − the number of active locks.
-    pub rows: usize,
-}
-
-/// The singular directions at `kin`, in the base frame: head y1 and elbow p/|p| (linear), wrist x4
-/// (angular).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SingularDirections {
-    pub head: Vec3,
-    pub elbow: Vec3,
-    pub wrist: Vec3,
-}
-
-impl SingularDirections {
-    /// The directions at `kin`: head y1 (frame 1's y axis, (−s1, c1, 0)), elbow from the wrist centre,
-    /// wrist x4.
-    pub fn new(kin: &Kinematics) -> Self {
-        Self { head: kin.base_from_link[0].axis(1), elbow: elbow_direction(kin), wrist: wrist_direction(kin) }
-    }
-}
-
-/// An orthonormal basis of the plane perpendicular to the unit vector `n`, built from a frame axis:
-/// `hint` (not parallel to `n`) projected onto the plane, then n × that.
-fn plane_basis(n: &Vec3, hint: &Vec3) -> [Vec3; 2] {
-    let a = (hint - n * n.dot(hint)).normalize();
-    [a, n.cross(&a)]
-}
-
-/// `get_nonsingular_selection` (handout): rows orthonormal and orthogonal to the singular directions of
-/// the active `locks`, n′ = 6 − their number.
-///
-/// The linear rows are built from frame axes, as the handout hints. Head alone: x1 and z0 (the handout's
-/// example). Elbow alone: the plane perpendicular to p/|p| from y1 and z0. Head and elbow: the one direction
-/// y1 × p/|p|, normalised (p has a component along y1 from the shoulder offset, so the two singular
-/// directions are not orthogonal; the remaining row is orthogonal to both). Wrist: y4 and z4 replace the
-/// angular rows.
-pub fn get_nonsingular_selection(kin: &Kinematics, locks: &Locks) -> Selection {
-    let dirs = SingularDirections::new(kin);
-    let x1 = kin.base_from_link[0].axis(0);
-    let linear: ([Vec3; 3], usize) = match (locks.head, locks.elbow) {
-        (false, false) => ([Vec3::x(), Vec3::y(), Vec3::z()], 3),
-        (true, false) => ([x1, Vec3::z(), Vec3::zeros()], 2),
-        (false, true) => {
-            let [a, b] = plane_basis(&dirs.elbow, &Vec3::z());
-            ([a, b, Vec3::zeros()], 2)
-        }
-        (true, true) => ([dirs.head.cross(&dirs.elbow).normalize(), Vec3::zeros(), Vec3::zeros()], 1),
-    };
-    let angular: ([Vec3; 3], usize) = if locks.wrist {
-        let frame4 = &kin.base_from_link[3];
-        ([frame4.axis(1), frame4.axis(2), Vec3::zeros()], 2)
-    } else {
-        ([Vec3::x(), Vec3::y(), Vec3::z()], 3)
-    };
-    let mut s = Matrix6::zeros();
-    let mut row = 0;
-    for v in &linear.0[..linear.1] {
-        s.fixed_view_mut::<1, 3>(row, 0).copy_from(&v.transpose());
-        row += 1;
-    }
-    for w in &angular.0[..angular.1] {
-        s.fixed_view_mut::<1, 3>(row, 3).copy_from(&w.transpose());
-        row += 1;
-    }
-    Selection { s, rows: row }
-}
+use crate::model::singularity_functions::SingularDirections;
+use crate::model::tick::Dynamics;
+use nalgebra::Vector6;
 
 /// A displacement [m] beyond which an escape is driven at full strength (the handout's scaling of Δq by
 /// how far Δx points along the singular direction, saturated so that units do not matter).
@@ -252,7 +119,7 @@ pub fn escape_displacement(
 /// does not: once the arm moves at vMax, f′ = −kv(ẋ − ẋ_d) ≈ 0 and the sign of Δx along a singular
 /// direction is noise, which flips the elbow between bending and straightening every few ticks. So the
 /// caller passes the pose error itself (what f′/kp stands for).
-pub fn get_escape_torque(d: &Dynamics, dx: &Vector6<f64>, locks: &Locks, s: &Settings) -> Joints {
+pub fn get_escape_torque(d: &Dynamics, dx: &Vector6<f64>, locks: &Locks, gains: &JointGains) -> Joints {
     let dq = escape_displacement(&d.kin, &d.q, &d.dq, dx, locks);
-    d.a * super::modes::joint_velocity_saturated(&d.dq, &dq, s)
+    d.a * joint_velocity_saturated(&d.dq, &dq, gains)
 }

@@ -1,0 +1,134 @@
+//! The handout's three functions behind one trait: `GetNonsingularSelection`, `GetEscapeTorque` and
+//! `OpDynamics`. The lab's own solution (`LabSolution`) implements it; a student's code plugs in through
+//! the same trait, so both run through one code path.
+
+use super::detection::{Detection, Locks};
+use super::gains::Gains;
+use super::get_escape_torque::get_escape_torque;
+use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
+use super::op_dynamics::{blend, op_dynamics_plain, op_dynamics_singular};
+use crate::math::Joints;
+use crate::model::tick::Dynamics;
+use core::fmt;
+use nalgebra::Vector6;
+
+/// What the handout's functions may read at one tick of an OpDynamics mode.
+#[derive(Clone, Copy, Debug)]
+pub struct TickInput<'a> {
+    /// The model at this tick's state (q, q̇, kinematics, J, A, b + G).
+    pub d: &'a Dynamics,
+    /// The pose error to the mode's goal [m; rad] (what the handout's f′/kp stands for).
+    pub dx: &'a Vector6<f64>,
+    /// The lock flags and blend weights of this tick.
+    pub detection: &'a Detection,
+    /// The gains and switches the controllers read.
+    pub gains: &'a Gains,
+}
+
+/// A handler function that failed (student code that threw or returned something unusable): the lab
+/// stops as on a divergence, with this in its message.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandlerError {
+    /// The handout's name of the function that failed.
+    pub function: &'static str,
+    /// What was wrong.
+    pub reason: String,
+}
+
+impl fmt::Display for HandlerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} {}", self.function, self.reason)
+    }
+}
+
+impl std::error::Error for HandlerError {}
+
+/// The handout's three functions. `op_dynamics` has a default: the handout's switching law built from
+/// this handler's S and Γ0.
+pub trait SingularityHandler {
+    /// `GetNonsingularSelection`: S for the active `locks` (n′ = 6 − their number rows).
+    fn selection(&mut self, input: &TickInput<'_>, locks: &Locks) -> Result<Selection, HandlerError>;
+
+    /// `GetEscapeTorque`: Γ0 [N·m] for the active `locks`, before the null-space projection.
+    fn escape_torque(
+        &mut self,
+        input: &TickInput<'_>,
+        f_prime: &Vector6<f64>,
+        locks: &Locks,
+    ) -> Result<Joints, HandlerError>;
+
+    /// `OpDynamics`: the torque [N·m] for the desired wrist acceleration f′ [m/s²; rad/s²]. By default:
+    /// the plain law with handling off or no flag set, else the singular law for the set flags.
+    fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {
+        switching_law(self, input, f_prime)
+    }
+}
+
+/// The handout's OpDynamics: the plain law with handling off or no flag set, else the singular law for
+/// the set flags, with `handler`'s S and Γ0.
+pub fn switching_law<H: SingularityHandler + ?Sized>(
+    handler: &mut H,
+    input: &TickInput<'_>,
+    f_prime: &Vector6<f64>,
+) -> Result<Joints, HandlerError> {
+    // J̇ q̇ once per tick, however many laws run.
+    let bias = input.d.kin.bias_acceleration(&input.d.dq);
+    let locks = input.detection.locks;
+    if !input.gains.handling.enabled || locks.count() == 0 {
+        return Ok(op_dynamics_plain(input.d, f_prime, &bias));
+    }
+    singular_law(handler, input, f_prime, &bias, &locks)
+}
+
+/// The singular law for `locks` with `handler`'s S and Γ0.
+fn singular_law<H: SingularityHandler + ?Sized>(
+    handler: &mut H,
+    input: &TickInput<'_>,
+    f_prime: &Vector6<f64>,
+    bias: &Vector6<f64>,
+    locks: &Locks,
+) -> Result<Joints, HandlerError> {
+    let selection = handler.selection(input, locks)?;
+    let gamma_0 = handler.escape_torque(input, f_prime, locks)?;
+    Ok(op_dynamics_singular(input.d, f_prime, bias, &selection, &gamma_0))
+}
+
+/// The lab's own solution of the handout's three functions.
+///
+/// - `singularityHandling` off: the plain law, everywhere.
+/// - On, `singularityBlend` off: the handout's switching law (the trait's default).
+/// - On, blend on (the default): the laws of every subset of locks, blended by each lock's weight.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LabSolution;
+
+impl SingularityHandler for LabSolution {
+    fn selection(&mut self, input: &TickInput<'_>, locks: &Locks) -> Result<Selection, HandlerError> {
+        Ok(get_nonsingular_selection(&input.d.kin, locks))
+    }
+
+    /// The escape picks its direction from the pose error rather than f′/kp (see `get_escape_torque`).
+    fn escape_torque(
+        &mut self,
+        input: &TickInput<'_>,
+        _f_prime: &Vector6<f64>,
+        locks: &Locks,
+    ) -> Result<Joints, HandlerError> {
+        Ok(get_escape_torque(input.d, input.dx, locks, &input.gains.joint))
+    }
+
+    fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {
+        let handling = input.gains.handling;
+        if !(handling.enabled && handling.blend) {
+            // The trait's default: plain, or the handout's switching law.
+            return switching_law(self, input, f_prime);
+        }
+        let bias = input.d.kin.bias_acceleration(&input.d.dq);
+        blend(&input.detection.weights, |subset| {
+            if subset.count() == 0 {
+                Ok(op_dynamics_plain(input.d, f_prime, &bias))
+            } else {
+                singular_law(self, input, f_prime, &bias, subset)
+            }
+        })
+    }
+}

@@ -1,0 +1,74 @@
+//! The joint-space and operational-space laws every mode and the escape torque share: PD, velocity
+//! saturation and trajectory tracking, each an acceleration (joint [rad/s²] or operational f′).
+
+use super::Pose;
+use super::gains::{JointGains, OpGains};
+use super::orientation::orientation_error;
+use super::trajectory::TrajectorySample;
+use crate::math::{Joints, Vec3};
+use nalgebra::Vector6;
+
+/// Joint PD acceleration −kp(q − q_d) − kv q̇ [rad/s²].
+pub fn joint_pd(q: &Joints, dq: &Joints, q_goal: &Joints, gains: &JointGains) -> Joints {
+    -gains.kp.component_mul(&(q - q_goal)) - gains.kv.component_mul(dq)
+}
+
+/// Velocity-saturated joint command −kv(q̇ − q̇_d) toward a joint displacement `delta` = q_d − q, with
+/// q̇_d = (kp/kv) delta clipped per joint to dqMax (zero command when kv = 0) [rad/s²].
+pub fn joint_velocity_saturated(dq: &Joints, delta: &Joints, gains: &JointGains) -> Joints {
+    Joints::from_fn(|i, _| {
+        let (kp, kv, limit) = (gains.kp[i], gains.kv[i], gains.dq_max[i]);
+        if kv > 0.0 { -kv * (dq[i] - (kp / kv * delta[i]).clamp(-limit, limit)) } else { 0.0 }
+    })
+}
+
+/// The joint goto command: velocity-saturated toward the joint goal.
+pub fn joint_goto(q: &Joints, dq: &Joints, q_goal: &Joints, gains: &JointGains) -> Joints {
+    joint_velocity_saturated(dq, &(q_goal - q), gains)
+}
+
+fn split(v: &Vector6<f64>) -> (Vec3, Vec3) {
+    (v.fixed_rows::<3>(0).into_owned(), v.fixed_rows::<3>(3).into_owned())
+}
+
+fn join(a: Vec3, b: Vec3) -> Vector6<f64> {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
+/// The pose error [x_d − x; δφ] of `goal` relative to `current` [m; rad].
+pub fn pose_error(current: &Pose, goal: &Pose) -> Vector6<f64> {
+    join(goal.position - current.position, orientation_error(&goal.orientation, &current.orientation))
+}
+
+/// Operational-space PD f′ = kp e − kv ẋ, with e the pose error (position, then orientation).
+pub fn op_pd(error: &Vector6<f64>, twist: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
+    gains.kp.component_mul(error) - gains.kv.component_mul(twist)
+}
+
+/// Clips a vector's length to `limit`.
+fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
+    let n = v.norm();
+    if n > limit { v * (limit / n) } else { v }
+}
+
+/// Velocity-saturated operational-space command f′ = −kv(ẋ − ẋ_d): ẋ_d = (kp/kv) e with its linear part
+/// clipped to vMax and its angular part to wMax.
+pub fn op_goto(error: &Vector6<f64>, twist: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
+    let ratio = Vector6::from_fn(|i, _| if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 });
+    let (v_desired, w_desired) = split(&ratio.component_mul(error));
+    let desired = join(clip_norm(v_desired, gains.v_max), clip_norm(w_desired, gains.w_max));
+    -gains.kv.component_mul(&(twist - desired))
+}
+
+/// Trajectory tracking f′ = ẍ_d + kp e + kv (ẋ_d − ẋ), e the error to the trajectory's current pose.
+pub fn op_track(
+    current: &Pose,
+    twist: &Vector6<f64>,
+    sample: &TrajectorySample,
+    gains: &OpGains,
+) -> Vector6<f64> {
+    let goal = Pose { position: sample.position, orientation: sample.orientation };
+    sample.acceleration
+        + gains.kp.component_mul(&pose_error(current, &goal))
+        + gains.kv.component_mul(&(sample.velocity - twist))
+}
