@@ -300,3 +300,37 @@ fn random_starts_near_singularities_never_diverge_and_mostly_arrive() {
         misses.join("; ")
     );
 }
+
+#[dual_test]
+fn an_unreachable_radial_part_does_not_slow_the_tangential_motion() {
+    // Elbow 4° from straight (inside the elbow band): a goal 5 cm across the radial direction plus 50 cm
+    // out along it, beyond reach. The goto clips its desired velocity after the selection, so the
+    // unreachable radial part takes none of vMax from the 5 cm the arm can move.
+    let q0 = Joints::new(0.2, -0.6, elbow_straight_angle() - 4f64.to_radians(), 0.3, 0.8, 0.2);
+    let tangential_error = |lab: &Lab| {
+        let s = lab.state();
+        let radial = s.pose.position.normalize();
+        let e = s.goal.position - s.pose.position;
+        (e - radial * radial.dot(&e)).norm()
+    };
+    let mut results = Vec::new();
+    for unreachable in [0.0, 0.5] {
+        let mut lab = Lab::new(Settings::default()).unwrap();
+        lab.reset(Some(q0)).unwrap();
+        let kin = Kinematics::new(&q0);
+        let radial = kin.p_wrist_in_base().normalize();
+        let across = (nalgebra::Vector3::z() - radial * radial.z).normalize();
+        let goal = kin.p_wrist_in_base() + across * 0.05 + radial * unreachable;
+        lab.set_mode(Mode::Goto);
+        lab.set_goal(goal, None).unwrap();
+        lab.step(500).unwrap();
+        results.push(tangential_error(&lab));
+    }
+    assert!(results[0] < 0.002, "5 cm across alone: {:.1} mm left after 0.5 s", results[0] * 1e3);
+    assert!(
+        results[1] < 0.002,
+        "5 cm across with 50 cm out of reach: {:.1} mm left after 0.5 s (alone: {:.1} mm)",
+        results[1] * 1e3,
+        results[0] * 1e3
+    );
+}

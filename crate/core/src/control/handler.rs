@@ -6,6 +6,7 @@ use super::detection::{Detection, Locks};
 use super::gains::Gains;
 use super::get_escape_torque::get_escape_torque;
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
+use super::laws::op_goto_selected;
 use super::op_dynamics::{blend, op_dynamics_plain, op_dynamics_singular};
 use crate::math::Joints;
 use crate::model::tick::Dynamics;
@@ -23,6 +24,9 @@ pub struct TickInput<'a> {
     pub detection: &'a Detection,
     /// The gains and switches the controllers read.
     pub gains: &'a Gains,
+    /// Whether f′ is the velocity-saturated goto's (then the singular law clips the desired twist after
+    /// the selection, `laws::op_goto_selected`).
+    pub velocity_saturated: bool,
 }
 
 /// A handler function that failed (student code that threw or returned something unusable): the lab
@@ -80,7 +84,7 @@ pub fn switching_law<H: SingularityHandler + ?Sized>(
     singular_law(handler, input, f_prime, &bias, &locks)
 }
 
-/// The singular law for `locks` with `handler`'s S and Γ0.
+/// The singular law for `locks` with `handler`'s S and Γ0; a goto's f′ is saturated after the selection.
 fn singular_law<H: SingularityHandler + ?Sized>(
     handler: &mut H,
     input: &TickInput<'_>,
@@ -90,7 +94,12 @@ fn singular_law<H: SingularityHandler + ?Sized>(
 ) -> Result<Joints, HandlerError> {
     let selection = handler.selection(input, locks)?;
     let gamma_0 = handler.escape_torque(input, f_prime, locks)?;
-    Ok(op_dynamics_singular(input.d, f_prime, bias, &selection, &gamma_0))
+    let f_prime = if input.velocity_saturated {
+        op_goto_selected(input.dx, &input.d.twist(), &input.gains.op, &selection.s)
+    } else {
+        *f_prime
+    };
+    Ok(op_dynamics_singular(input.d, &f_prime, bias, &selection, &gamma_0))
 }
 
 /// The lab's own solution of the handout's three functions.

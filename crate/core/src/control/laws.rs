@@ -6,7 +6,7 @@ use super::gains::{JointGains, OpGains};
 use super::orientation::orientation_error;
 use super::trajectory::TrajectorySample;
 use crate::math::{Joints, Vec3};
-use nalgebra::Vector6;
+use nalgebra::{Matrix6, Vector6};
 
 /// Joint PD acceleration −kp(q − q_d) − kv q̇ [rad/s²].
 pub fn joint_pd(q: &Joints, dq: &Joints, q_goal: &Joints, gains: &JointGains) -> Joints {
@@ -51,13 +51,36 @@ fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
     if n > limit { v * (limit / n) } else { v }
 }
 
+/// The unclipped desired twist (kp/kv) e of the velocity-saturated goto (zero where kv = 0).
+fn desired_twist(error: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
+    let ratio = Vector6::from_fn(|i, _| if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 });
+    ratio.component_mul(error)
+}
+
+/// −kv(ẋ − ẋ_d) with ẋ_d's linear part clipped to vMax and its angular part to wMax.
+fn saturated(desired: &Vector6<f64>, twist: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
+    let (v_desired, w_desired) = split(desired);
+    let desired = join(clip_norm(v_desired, gains.v_max), clip_norm(w_desired, gains.w_max));
+    -gains.kv.component_mul(&(twist - desired))
+}
+
 /// Velocity-saturated operational-space command f′ = −kv(ẋ − ẋ_d): ẋ_d = (kp/kv) e with its linear part
 /// clipped to vMax and its angular part to wMax.
 pub fn op_goto(error: &Vector6<f64>, twist: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
-    let ratio = Vector6::from_fn(|i, _| if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 });
-    let (v_desired, w_desired) = split(&ratio.component_mul(error));
-    let desired = join(clip_norm(v_desired, gains.v_max), clip_norm(w_desired, gains.w_max));
-    -gains.kv.component_mul(&(twist - desired))
+    saturated(&desired_twist(error, gains), twist, gains)
+}
+
+/// The goto command inside locks: the desired twist is first restricted to the directions the selection
+/// matrix `s` keeps (SᵀS ẋ_d, S's rows orthonormal), then clipped. Clipping before the selection would
+/// let an unreachable component along a removed direction use up vMax or wMax and slow the directions the
+/// arm can move in.
+pub fn op_goto_selected(
+    error: &Vector6<f64>,
+    twist: &Vector6<f64>,
+    gains: &OpGains,
+    s: &Matrix6<f64>,
+) -> Vector6<f64> {
+    saturated(&(s.transpose() * (s * desired_twist(error, gains))), twist, gains)
 }
 
 /// Trajectory tracking f′ = ẍ_d + kp e + kv (ẋ_d − ẋ), e the error to the trajectory's current pose.

@@ -120,7 +120,8 @@ pub fn command(
     let current = || Pose::of(&d.kin);
     let (joint, op) = (&gains.joint, &gains.op);
     let mut op_dynamics = |f_prime: &Vector6<f64>, dx: &Vector6<f64>| {
-        handler.op_dynamics(&TickInput { d, dx, detection, gains }, f_prime)
+        let velocity_saturated = mode == Mode::Goto;
+        handler.op_dynamics(&TickInput { d, dx, detection, gains, velocity_saturated }, f_prime)
     };
     Ok(match (mode, target) {
         (Mode::Float, _) => d.gravity(),
