@@ -1,6 +1,7 @@
 //! The PUMA 560 model: constants, kinematics, dynamics, singularity functions and the per-tick model data.
 
 pub mod dynamics;
+pub mod inverse_kinematics;
 pub mod kinematics;
 pub mod puma560;
 pub mod singularity_functions;
