@@ -12,7 +12,7 @@ use puma_core::model::inverse_kinematics::{
     SHOULDER_OFFSET, arm_solutions, elbow_angles, nearest, nearest_position, shoulder_angle, solutions,
     waist_angles, wrist_solutions,
 };
-use puma_core::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN};
+use puma_core::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
 use puma_core::{Joints, Kinematics, SingularityFunctions, Vec3};
 
 const SAMPLES: usize = 3000;
@@ -194,6 +194,18 @@ fn pieces_recover_each_angle() {
         );
         // The wrist in frame 1: x1 is the head function, z1 the height.
         let x1 = SingularityFunctions::new(&q).head;
+        // Branch order as documented: waist entry 0 in front of the shoulder (x1 > 0), elbow entry 0 bent
+        // to q3 below the straight elbow.
+        let (side, bend) = (usize::from(x1 < 0.0), usize::from(q[2] > elbow_straight_angle()));
+        let (q1, q3) = (waist[side], elbow[bend]);
+        let gaps = (
+            q1.map_or(f64::INFINITY, |a| angle_gap(a, q[0])),
+            q3.map_or(f64::INFINITY, |a| angle_gap(a, q[2])),
+        );
+        assert!(
+            gaps.0 <= ANGLE_TOLERANCE && gaps.1 <= ANGLE_TOLERANCE,
+            "{q:?} (x1 = {x1}) is not waist entry {side} {q1:?} and elbow entry {bend} {q3:?}: gaps {gaps:?}"
+        );
         let q2 = shoulder_angle(x1, p.z, q[2]);
         let gap = q2.map_or(f64::INFINITY, |q2| angle_gap(q2, q[1]));
         assert!(

@@ -11,7 +11,8 @@
 //! so the position splits into the waist angle q1 (from the horizontal position), the elbow angle q3
 //! (from the distance |p| to the base origin) and the shoulder angle q2 (from the in-plane position);
 //! the wrist angles q4, q5, q6 then follow from R36 = R03ᵀ R06. Every angle returned is brought into its
-//! joint range by ±2π where possible, and a branch outside the limits is dropped. Nothing here allocates
+//! joint range by ±2π where possible, and a branch outside the limits is dropped; only q6 spans more than
+//! 2π (±266°), so only q6 can have a second turn within its range. Nothing here allocates
 //! or panics; a non-finite input gives no solution.
 
 use super::kinematics::Kinematics;
