@@ -236,7 +236,7 @@ impl Lab {
         };
         let detection = Detection { locks, weights };
         let tau_commanded =
-            match command(self.mode, &d, target, &Gains::from(&s), &detection, &mut LabSolution) {
+            match command(self.mode, &d, target, &Gains::from(&s), &detection, &mut LabSolution::default()) {
                 Ok(tau) => tau,
                 Err(failure) => {
                     self.diverged = true;

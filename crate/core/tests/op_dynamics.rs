@@ -101,7 +101,7 @@ fn inside_the_locks_the_controlled_directions_obey_s_xdd_equals_s_f_prime() {
             assert_eq!(rows, 6 - locks.count(), "n′ for {locks:?}");
             // An escape that really acts: a pose error with parts along every singular direction.
             let dx = Vector6::from_fn(|_, _| rng.range(-0.2, 0.2));
-            let gamma_0 = get_escape_torque(&d, &dx, &locks, &gains.joint);
+            let gamma_0 = get_escape_torque(&d, &dx, &locks, &gains.joint, None);
             largest_escape = largest_escape.max(gamma_0.amax());
             let selection = Selection { s, rows };
             let tau = op_dynamics_singular(&d, &f_prime, &bias, &selection, &gamma_0);
@@ -129,7 +129,8 @@ fn the_lab_solution_is_the_plain_law_with_handling_off_and_outside_every_band() 
             let (f_prime, dx) = (random_f_prime(&mut rng), Vector6::from_fn(|_, _| rng.range(-0.2, 0.2)));
             let input =
                 TickInput { d: &d, dx: &dx, detection: &detection, gains: &gains, velocity_saturated: false };
-            let tau = LabSolution.op_dynamics(&input, &f_prime).expect("the lab's solution never fails");
+            let tau =
+                LabSolution::default().op_dynamics(&input, &f_prime).expect("the lab's solution never fails");
             let plain = op_dynamics_plain(&d, &f_prime, &d.kin.bias_acceleration(&d.dq));
             assert_eq!(
                 tau, plain,

@@ -73,7 +73,7 @@ fn selection_matrix_for_all_eight_combinations() {
 
 fn escape_acceleration(q: Joints, dx: Vector6<f64>, locks: Locks) -> Joints {
     let d = Dynamics::new(&q, &Joints::zeros(), true);
-    d.solve_a(&get_escape_torque(&d, &dx, &locks, &Gains::from(&Settings::default()).joint))
+    d.solve_a(&get_escape_torque(&d, &dx, &locks, &Gains::from(&Settings::default()).joint, None))
 }
 
 #[dual_test]
@@ -333,4 +333,40 @@ fn an_unreachable_radial_part_does_not_slow_the_tangential_motion() {
         results[1] * 1e3,
         results[0] * 1e3
     );
+}
+
+#[dual_test]
+fn the_elbow_bends_away_from_the_shoulder_stop() {
+    // q2 = 0.6 rad sits 10° below its 45° stop. Bending the elbow further the way it is bent (q3 below
+    // straight) would drive q2 into that stop; the escape takes the goal's own configuration, whose branch
+    // within the limits bends the other way. The same from the mirror bend (q3 above straight).
+    for side in [-1.0, 1.0] {
+        let q0 = Joints::new(0.2, 0.6, elbow_straight_angle() + side * 3f64.to_radians(), 0.3, 0.8, 0.2);
+        let mut lab = Lab::new(Settings::default()).unwrap();
+        lab.reset(Some(q0)).unwrap();
+        let kin = Kinematics::new(&q0);
+        let goal = kin.p_wrist_in_base() * (1.0 - 0.2 / kin.p_wrist_in_base().norm());
+        lab.set_mode(Mode::Goto);
+        lab.set_goal(goal, None).unwrap();
+        let mut highest_q2 = q0[1];
+        let mut arrived = None;
+        for tick in 0..8000 {
+            lab.step(1).unwrap();
+            let s = lab.state();
+            highest_q2 = highest_q2.max(s.q[1]);
+            if (s.goal.position - s.pose.position).norm() < 0.005 {
+                arrived.get_or_insert(tick);
+            }
+        }
+        let s = lab.state();
+        let error = (s.goal.position - s.pose.position).norm();
+        assert!(
+            highest_q2 < Q_MAX[1] - 1f64.to_radians(),
+            "side {side}: q2 reached {:.1}° (stop at {:.0}°)",
+            highest_q2.to_degrees(),
+            Q_MAX[1].to_degrees()
+        );
+        assert!(arrived.is_some(), "side {side}: still {:.0} mm from the goal after 8 s", error * 1e3);
+        assert!(s.torque_ratio_peak <= 1.0, "side {side}: peak torque ratio {:.2}", s.torque_ratio_peak);
+    }
 }

@@ -1,16 +1,17 @@
-//! `GetEscapeTorque` (handout): the joint torque Γ0 that moves the arm out of its locks, toward a
-//! configuration where the goal's component along each singular direction can be reached. The caller
+//! `GetEscapeTorque` (handout): the joint torque Γ0 that moves the arm out of its locks, toward the goal's
+//! own configuration, where the goal's component along each singular direction is reached. The caller
 //! projects it into the null space of the task (OpDynamics), so it never disturbs the n′ directions.
 
 use super::detection::Locks;
 use super::gains::JointGains;
 use super::laws::joint_velocity_saturated;
-use crate::math::Joints;
+use crate::math::{Joints, Mat3, Vec3};
+use crate::model::inverse_kinematics::{SHOULDER_OFFSET, nearest};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
 use crate::model::singularity_functions::SingularDirections;
 use crate::model::tick::Dynamics;
-use nalgebra::Vector6;
+use nalgebra::{Rotation3, Vector6};
 
 /// A displacement [m] beyond which an escape is driven at full strength (the handout's scaling of Δq by
 /// how far Δx points along the singular direction, saturated so that units do not matter).
@@ -43,7 +44,8 @@ fn turn_within_limits(q: f64, dq: f64, phi0: f64, i: usize) -> f64 {
         .unwrap_or(0.0)
 }
 
-/// Δq for each lock (handout, "Finding a joint torque to escape the singularity"), from Δx ≈ f′/kp.
+/// Δq for each lock (handout, "Finding a joint torque to escape the singularity"), from Δx ≈ f′/kp: the
+/// fallback of `get_escape_torque` for goals that no configuration within the limits reaches.
 pub fn escape_displacement(
     kin: &Kinematics,
     q: &Joints,
@@ -112,14 +114,74 @@ pub fn escape_displacement(
     dq
 }
 
-/// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax, with Δq the
-/// sum of the locks' escape displacements for the displacement Δx the task still needs.
+/// How far inside the reachable workspace an unreachable goal is pulled before its configuration is
+/// solved for [m]: off the boundary, where the inverse kinematics would be exactly singular.
+const WORKSPACE_MARGIN: f64 = 0.002;
+
+/// The goal pose the pose error `dx` [m; rad] points to from the pose at `kin`: p + Δp, and the rotation
+/// exp(δφ) R06 (the orientation error is the exact rotation vector, see `orientation_error`).
+fn goal_of(kin: &Kinematics, dx: &Vector6<f64>) -> (Vec3, Mat3) {
+    let p = kin.p_wrist_in_base() + dx.fixed_rows::<3>(0);
+    let turn = Rotation3::new(dx.fixed_rows::<3>(3).into_owned());
+    (p, turn.matrix() * kin.base_from_wrist_rotation())
+}
+
+/// The nearest point to `p` [m] that the wrist centre can reach (joint limits aside), a little inside the
+/// boundary: the distance from the shoulder within the elbow's range, and the horizontal distance from the
+/// waist axis at least d2 + d3 (the head-lock cylinder, which the wrist can never enter).
+fn into_workspace(p: &Vec3, wrist: &Vec3) -> Vec3 {
+    let forearm = A3.hypot(D4);
+    let (inner, outer) = ((A2 - forearm).abs() + WORKSPACE_MARGIN, A2 + forearm - WORKSPACE_MARGIN);
+    let offset = SHOULDER_OFFSET + WORKSPACE_MARGIN;
+    let mut p = *p;
+    let horizontal = p.xy().norm();
+    if horizontal < offset {
+        // Out to the cylinder, along the goal's own horizontal direction (the wrist's, on the axis).
+        let toward = if horizontal > 1e-9 { p.xy() / horizontal } else { wrist.xy().normalize() };
+        p.x = toward.x * offset;
+        p.y = toward.y * offset;
+    }
+    // The in-plane distance from the z1 axis and the height, scaled into the planar arm's annulus.
+    let rho = (p.xy().norm_squared() - SHOULDER_OFFSET * SHOULDER_OFFSET).max(0.0).sqrt();
+    let reach = rho.hypot(p.z);
+    let scaled = reach.clamp(inner, outer);
+    if reach > 0.0 && scaled != reach {
+        let (rho, z) = (rho * scaled / reach, p.z * scaled / reach);
+        let horizontal = rho.hypot(SHOULDER_OFFSET);
+        let toward = p.xy().normalize();
+        p = Vec3::new(toward.x * horizontal, toward.y * horizontal, z);
+    }
+    p
+}
+
+/// The goal's own joint coordinates: of the configurations within the joint limits that reach the goal
+/// pose `dx` points to (pulled into the workspace when it lies outside), the one nearest q
+/// (`inverse_kinematics::nearest`). `None` when no configuration within the limits reaches it.
+pub fn goal_configuration(kin: &Kinematics, q: &Joints, dx: &Vector6<f64>) -> Option<Joints> {
+    let (p, r) = goal_of(kin, dx);
+    nearest(q, &into_workspace(&p, &kin.p_wrist_in_base()), &r)
+}
+
+/// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax.
 ///
-/// The handout approximates Δx by f′/kp, which holds for a PD law at rest. Under velocity saturation it
-/// does not: once the arm moves at vMax, f′ = −kv(ẋ − ẋ_d) ≈ 0 and the sign of Δx along a singular
-/// direction is noise, which flips the elbow between bending and straightening every few ticks. So the
-/// caller passes the pose error itself (what f′/kp stands for).
-pub fn get_escape_torque(d: &Dynamics, dx: &Vector6<f64>, locks: &Locks, gains: &JointGains) -> Joints {
-    let dq = escape_displacement(&d.kin, &d.q, &d.dq, dx, locks);
-    d.a * joint_velocity_saturated(&d.dq, &dq, gains)
+/// Δq is the difference from q to the goal's own configuration (`goal_configuration`): the goal's elbow
+/// bend, waist angle and wrist angles, the branch nearest q within the limits. Projected into the task's
+/// null space, it moves the arm only in the directions the locks removed, and always toward a fixed
+/// target, so the arm neither stalls nor limit-cycles on goals inside a band; a branch that would take q2
+/// past its stop is never chosen, since it lies outside the limits. Where no configuration within the
+/// limits reaches the goal, Δq falls back to the handout's per-lock heuristic (`escape_displacement`),
+/// with the pose error standing for f′/kp (under velocity saturation f′ ≈ 0 once moving, and its sign
+/// along a singular direction is noise).
+pub fn get_escape_torque(
+    d: &Dynamics,
+    dx: &Vector6<f64>,
+    locks: &Locks,
+    gains: &JointGains,
+    goal: Option<&Joints>,
+) -> Joints {
+    let delta = match goal {
+        Some(q_goal) => q_goal - d.q,
+        None => escape_displacement(&d.kin, &d.q, &d.dq, dx, locks),
+    };
+    d.a * joint_velocity_saturated(&d.dq, &delta, gains)
 }

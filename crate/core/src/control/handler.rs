@@ -4,7 +4,7 @@
 
 use super::detection::{Detection, Locks};
 use super::gains::Gains;
-use super::get_escape_torque::get_escape_torque;
+use super::get_escape_torque::{get_escape_torque, goal_configuration};
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
 use super::laws::op_goto_selected;
 use super::op_dynamics::{blend, op_dynamics_plain, op_dynamics_singular};
@@ -107,22 +107,29 @@ fn singular_law<H: SingularityHandler + ?Sized>(
 /// - `singularityHandling` off: the plain law, everywhere.
 /// - On, `singularityBlend` off: the handout's switching law (the trait's default).
 /// - On, blend on (the default): the laws of every subset of locks, blended by each lock's weight.
+///
+/// One value serves one tick: it solves for the goal's configuration once, however many laws blend.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct LabSolution;
+pub struct LabSolution {
+    /// The goal's own configuration (`goal_configuration`), once solved for this tick.
+    goal: Option<Option<Joints>>,
+}
 
 impl SingularityHandler for LabSolution {
     fn selection(&mut self, input: &TickInput<'_>, locks: &Locks) -> Result<Selection, HandlerError> {
         Ok(get_nonsingular_selection(&input.d.kin, locks))
     }
 
-    /// The escape picks its direction from the pose error rather than f′/kp (see `get_escape_torque`).
+    /// The escape servos toward the goal's own configuration (see `get_escape_torque`).
     fn escape_torque(
         &mut self,
         input: &TickInput<'_>,
         _f_prime: &Vector6<f64>,
         locks: &Locks,
     ) -> Result<Joints, HandlerError> {
-        Ok(get_escape_torque(input.d, input.dx, locks, &input.gains.joint))
+        let d = input.d;
+        let goal = *self.goal.get_or_insert_with(|| goal_configuration(&d.kin, &d.q, input.dx));
+        Ok(get_escape_torque(d, input.dx, locks, &input.gains.joint, goal.as_ref()))
     }
 
     fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {
