@@ -1,11 +1,16 @@
 //! The lab's settings (`spec/js-api.md`'s `Settings`), their defaults and their allowed ranges.
 //!
 //! Every default is documented in the README. A change is validated as a whole before it is applied.
+//!
+//! `FIELDS` is the one list of settings: validation, the JS API's reading of a partial `Settings`, the
+//! shareable link and the panel all go through it; serde writes `Settings` with the same names (the
+//! `settings_table` test pins that they agree).
 
 use crate::error::{InputError, check_range};
 use crate::math::Joints;
 use crate::model::puma560::TORQUE_LIMITS;
 use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
 
 /// Thresholds on the three singularity functions below which the controller considers itself in a lock.
 ///
@@ -13,7 +18,7 @@ use nalgebra::Vector6;
 /// distance from the z1 axis in the arm's plane; d4c3 − a3s3 is the forearm's length times the sine of
 /// the elbow's bend from straight), wrist unitless (s5). A flag turns on when |function| < bound and off
 /// again only when |function| > (1 + HYSTERESIS) · bound, so it does not chatter at the boundary.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SingularityBound {
     /// Head-lock bound [m].
     pub head: f64,
@@ -34,8 +39,10 @@ impl Default for SingularityBound {
     }
 }
 
-/// Everything the user can set, with the lab's defaults.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Everything the user can set, with the lab's defaults. Serialized with the JS API's names
+/// (`servoRate`, `singularityBound.head`, ...), which are `FIELDS`' names.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
 pub struct Settings {
     /// Servo (controller and integration) rate [Hz].
     pub servo_rate: f64,
@@ -119,41 +126,29 @@ pub mod range {
     pub const PUSH_STIFFNESS: (f64, f64) = (0.0, 5000.0);
 }
 
-fn check_all<const N: usize>(
-    arg: &'static str,
-    values: &nalgebra::SVector<f64, N>,
-    (min, max): (f64, f64),
-) -> Result<(), InputError> {
-    for (i, &x) in values.iter().enumerate() {
-        check_range(arg, Some(i), x, min, max)?;
-    }
-    Ok(())
-}
-
 impl Settings {
     /// The servo period [s].
     pub fn dt(&self) -> f64 {
         1.0 / self.servo_rate
     }
 
-    /// Checks every field against its range; the first violation is the error.
+    /// Checks every field of `FIELDS` against its range, in the table's order; the first violation is
+    /// the error.
     pub fn validate(&self) -> Result<(), InputError> {
-        check_range("servoRate", None, self.servo_rate, range::SERVO_RATE.0, range::SERVO_RATE.1)?;
-        check_all("kpJoint", &self.kp_joint, range::KP)?;
-        check_all("kvJoint", &self.kv_joint, range::KV)?;
-        check_all("kpOp", &self.kp_op, range::KP)?;
-        check_all("kvOp", &self.kv_op, range::KV)?;
-        check_all("dqMax", &self.dq_max, range::DQ_MAX)?;
-        check_range("vMax", None, self.v_max, range::V_MAX.0, range::V_MAX.1)?;
-        check_range("wMax", None, self.w_max, range::W_MAX.0, range::W_MAX.1)?;
-        check_all("torqueLimits", &self.torque_limits, range::TORQUE_LIMITS)?;
-        let b = &self.singularity_bound;
-        let (lo, hi) = range::LINEAR_BOUND;
-        check_range("singularityBound.head", None, b.head, lo, hi)?;
-        check_range("singularityBound.elbow", None, b.elbow, lo, hi)?;
-        check_range("singularityBound.wrist", None, b.wrist, range::WRIST_BOUND.0, range::WRIST_BOUND.1)?;
-        let (lo, hi) = range::PUSH_STIFFNESS;
-        check_range("pushStiffness", None, self.push_stiffness, lo, hi)?;
+        for f in &FIELDS {
+            let (min, max) = f.range;
+            match f.access {
+                Access::Number(get, _) => {
+                    check_range(f.name, None, get(self), min, max)?;
+                }
+                Access::Six(get, _) => {
+                    for (i, &x) in get(self).iter().enumerate() {
+                        check_range(f.name, Some(i), x, min, max)?;
+                    }
+                }
+                Access::Flag(..) => {}
+            }
+        }
         Ok(())
     }
 }
