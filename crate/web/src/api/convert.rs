@@ -2,6 +2,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use puma_core::error::InputError;
+use serde::Serialize;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 
 /// Describes a JS value's kind for an error message ("a string", "undefined", "an object", ...).
@@ -91,4 +92,27 @@ pub fn row_major<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64
 /// Sets `object[key] = value` on a fresh object (cannot fail for plain objects).
 pub fn set(object: &Object, key: &str, value: &JsValue) {
     Reflect::set(object, &JsValue::from_str(key), value).expect("setting a property of a plain object");
+}
+
+/// Whether `value` is an object that is neither an array nor a function.
+pub fn is_plain_object(value: &JsValue) -> bool {
+    value.is_object() && !Array::is_array(value) && !value.is_function()
+}
+
+/// The own enumerable property names of a plain object.
+pub fn keys(object: &JsValue) -> Vec<String> {
+    let object: &Object = object.unchecked_ref();
+    Object::keys(object).iter().filter_map(|k| k.as_string()).collect()
+}
+
+/// `object[key]` (undefined when it has none).
+pub fn get(object: &JsValue, key: &str) -> JsValue {
+    Reflect::get(object, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// `value` as plain JS data: structs become objects, sequences arrays, `None` null.
+pub fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
+        .expect("plain data serializes to JS")
 }

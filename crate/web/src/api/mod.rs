@@ -6,3 +6,5 @@
 pub mod convert;
 pub mod lab;
 pub mod model;
+pub mod settings;
+pub mod state;

@@ -1,0 +1,94 @@
+//! `Settings` at the JS boundary: a partial settings object read through the settings table
+//! (`settings::FIELDS`), the full object written by serde, both with the names `spec/js-api.md` gives.
+//!
+//! Reading goes field by field through the table rather than through serde so that an error names the
+//! field, the index and the allowed range in the lab's words; the core's `settings_table` test pins that
+//! the table's names are serde's.
+
+use super::convert::{describe, get, is_plain_object, keys, read_array, read_number, to_js};
+use js_sys::Object;
+use nalgebra::Vector6;
+use puma_core::error::InputError;
+use puma_core::settings::{Access, FIELDS, Field, Settings, field};
+use wasm_bindgen::{JsCast, JsValue};
+
+/// The full settings object (`settings()`).
+pub fn write(settings: &Settings) -> Object {
+    to_js(settings).unchecked_into()
+}
+
+/// Reads `value` into `field` of `settings`: a switch takes a boolean, a number a finite number, a
+/// six-vector a number (for all six) or an array of six numbers.
+fn read_field(field: &Field, settings: &mut Settings, value: &JsValue) -> Result<(), InputError> {
+    let arg = field.name;
+    match field.access {
+        Access::Flag(_, set) => {
+            *set(settings) = value.as_bool().ok_or_else(|| InputError::Invalid {
+                arg,
+                reason: format!("must be true or false, got {}", describe(value)),
+            })?;
+        }
+        Access::Number(_, set) => *set(settings) = read_number(arg, None, value)?,
+        Access::Six(_, set) => {
+            *set(settings) = if value.as_f64().is_some() {
+                Vector6::repeat(read_number(arg, None, value)?)
+            } else {
+                Vector6::from(read_array::<6>(arg, value)?)
+            };
+        }
+    }
+    Ok(())
+}
+
+/// The table's fields nested under `name` (`singularityBound` → head, elbow, wrist), each with its name
+/// inside the group.
+fn group(name: &str) -> Vec<(&'static str, &'static Field)> {
+    FIELDS.iter().filter_map(|f| Some((f.name.strip_prefix(name)?.strip_prefix('.')?, f))).collect()
+}
+
+/// Applies a partial settings object to a copy of `base` and checks the whole result: types here, ranges
+/// by `Settings::validate`. Each key is a table name, or a group's name with an object of its fields.
+pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputError> {
+    let mut s = *base;
+    if partial.is_undefined() {
+        return Ok(s);
+    }
+    if !is_plain_object(partial) {
+        return Err(InputError::Invalid {
+            arg: "settings",
+            reason: format!("must be an object, got {}", describe(partial)),
+        });
+    }
+    for name in keys(partial) {
+        let value = get(partial, &name);
+        if let Some(f) = field(&name) {
+            read_field(f, &mut s, &value)?;
+            continue;
+        }
+        let parts = group(&name);
+        let Some((_, first)) = parts.first() else {
+            // `settings()`'s own names, in its order.
+            let allowed = keys(&write(&Settings::default()).into()).join(", ");
+            return Err(InputError::UnknownName { arg: "setting", name, allowed });
+        };
+        let arg = &first.name[..name.len()];
+        let allowed = parts.iter().map(|(part, _)| *part).collect::<Vec<_>>().join(", ");
+        if !is_plain_object(&value) {
+            return Err(InputError::Invalid {
+                arg,
+                reason: format!("must be an object {{ {allowed} }}, got {}", describe(&value)),
+            });
+        }
+        for part in keys(&value) {
+            let Some((_, f)) = parts.iter().find(|(p, _)| *p == part) else {
+                return Err(InputError::Invalid {
+                    arg,
+                    reason: format!("field '{part}' is unknown; allowed: {allowed}"),
+                });
+            };
+            read_field(f, &mut s, &get(&value, &part))?;
+        }
+    }
+    s.validate()?;
+    Ok(s)
+}

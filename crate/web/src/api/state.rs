@@ -1,0 +1,137 @@
+//! `LabState` and the presets as JavaScript sees them (`spec/js-api.md`), written by serde.
+//!
+//! The JS shape is not the core's: the pose is spread into `position` and `orientation` (a quaternion
+//! as [w, x, y, z]), the goal carries the joint goal too, and `state()` adds what the lab derives from
+//! the state (the singularity functions, n′, the preset, the push). These views borrow the core's values
+//! and name them once.
+
+use super::convert::to_js;
+use js_sys::{Array, Object};
+use nalgebra::UnitQuaternion;
+use puma_core::control::Pose;
+use puma_core::lab::Lab;
+use puma_core::math::{Joints, Vec3};
+use puma_core::model::kinematics::Kinematics;
+use puma_core::model::singularity::SingularityFunctions;
+use puma_core::presets::Preset;
+use serde::Serialize;
+use wasm_bindgen::JsCast;
+
+/// A unit quaternion as JS reads it: [w, x, y, z].
+fn wxyz(q: &UnitQuaternion<f64>) -> [f64; 4] {
+    [q.w, q.i, q.j, q.k]
+}
+
+/// One value for each of the three locks.
+#[derive(Serialize)]
+struct PerLock<T> {
+    head: T,
+    elbow: T,
+    wrist: T,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Goal<'a> {
+    position: &'a Vec3,
+    orientation: [f64; 4],
+    joint_goal: &'a Joints,
+}
+
+/// The push spring while a link is grabbed: the link, the grabbed point and the target [m], and the
+/// spring's force [N], all in the base frame.
+#[derive(Serialize)]
+struct PushView {
+    link: u32,
+    point: Vec3,
+    target: Vec3,
+    force: Vec3,
+}
+
+/// `state()`: `LabState` and `preset`, in the order `spec/js-api.md` lists them.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct StateView<'a> {
+    time: f64,
+    mode: &'static str,
+    q: &'a Joints,
+    dq: &'a Joints,
+    tau: &'a Joints,
+    tau_commanded: &'a Joints,
+    position: &'a Vec3,
+    orientation: [f64; 4],
+    goal: Goal<'a>,
+    joint_goal: &'a Joints,
+    singularities: PerLock<bool>,
+    singularity_functions: PerLock<f64>,
+    n_prime: u32,
+    torque_ratio_peak: f64,
+    diverged: bool,
+    message: &'a str,
+    preset: Option<&'static str>,
+    push: Option<PushView>,
+}
+
+/// `lab`'s state as a plain JS object (`LabState`, plus `preset`).
+pub fn state_object(lab: &Lab) -> Object {
+    let s = lab.state();
+    let f = SingularityFunctions::new(&s.q);
+    let push = lab.push().map(|push| {
+        let kin = Kinematics::new(&s.q);
+        PushView {
+            link: push.link as u32,
+            point: push.point_in_base(&kin),
+            target: push.target,
+            force: push.force(&kin, &s.dq, lab.settings().push_stiffness),
+        }
+    });
+    let locks = s.singularities;
+    to_js(&StateView {
+        time: s.time,
+        mode: s.mode.name(),
+        q: &s.q,
+        dq: &s.dq,
+        tau: &s.tau,
+        tau_commanded: &s.tau_commanded,
+        position: &s.pose.position,
+        orientation: wxyz(&s.pose.orientation),
+        goal: Goal {
+            position: &s.goal.position,
+            orientation: wxyz(&s.goal.orientation),
+            joint_goal: &s.joint_goal,
+        },
+        joint_goal: &s.joint_goal,
+        singularities: PerLock { head: locks.head, elbow: locks.elbow, wrist: locks.wrist },
+        singularity_functions: PerLock { head: f.head, elbow: f.elbow, wrist: f.wrist },
+        n_prime: 6 - locks.count() as u32,
+        torque_ratio_peak: s.torque_ratio_peak,
+        diverged: s.diverged,
+        message: &s.message,
+        preset: lab.preset(),
+        push,
+    })
+    .unchecked_into()
+}
+
+/// One preset as `Lab.presets()` lists it.
+#[derive(Serialize)]
+struct PresetView<'a> {
+    name: &'static str,
+    description: &'static str,
+    q0: &'a Joints,
+    position: &'a Vec3,
+    orientation: [f64; 4],
+}
+
+impl<'a> PresetView<'a> {
+    fn of(p: &'a Preset) -> Self {
+        let Pose { position, orientation } = &p.goal;
+        Self { name: p.name, description: p.description, q0: &p.q0, position, orientation: wxyz(orientation) }
+    }
+}
+
+/// `Lab.presets()`: `[{ name, description, q0, position, orientation }]`.
+pub fn presets_array() -> Array {
+    let presets = puma_core::presets::presets();
+    to_js(&presets.iter().map(PresetView::of).collect::<Vec<_>>()).unchecked_into()
+}
