@@ -143,3 +143,13 @@ test('setPush pulls a floating arm towards the target; null lets go', () => {
   l.setPush(null);
   assert.equal(l.state().push, null);
 });
+
+test('state().singularityWeights reports how much of each lock the law applies (0..1)', () => {
+  const l = new Lab();
+  const w = l.state().singularityWeights;
+  assert.deepEqual(Object.keys(w).sort(), ['elbow', 'head', 'wrist']);
+  assert.equal(w.wrist, 1, 'the ready pose is inside the wrist bound');
+  for (const k of ['head', 'elbow', 'wrist']) assert.ok(w[k] >= 0 && w[k] <= 1, `${k} weight ${w[k]}`);
+  l.setSettings({ singularityHandling: false });
+  assert.deepEqual(l.state().singularityWeights, { head: 0, elbow: 0, wrist: 0 }, 'handling off applies none');
+});

@@ -36,6 +36,8 @@ pub struct LabState {
     pub goal: Pose,
     pub joint_goal: Joints,
     pub singularities: Locks,
+    /// How much of each lock's treatment the law applies now, in [0, 1] (`Lab::singularity_weights`).
+    pub singularity_weights: Weights,
     pub torque_ratio_peak: f64,
     pub diverged: bool,
     pub message: String,
@@ -285,6 +287,7 @@ impl Lab {
             goal: self.goal,
             joint_goal: self.joint_goal,
             singularities: self.locks,
+            singularity_weights: self.singularity_weights(),
             torque_ratio_peak: self.torque_ratio_peak,
             diverged: self.diverged,
             message: self.message.clone(),
@@ -337,6 +340,21 @@ impl Lab {
     /// The joint-space goal [rad].
     pub fn joint_goal(&self) -> &Joints {
         &self.joint_goal
+    }
+
+    /// How much of each lock's treatment OpDynamics applies at the current state, in [0, 1]: with blending
+    /// the C¹ weight (1 inside the bound, 0 from 1.5× the bound, so the law starts acting before the light
+    /// comes on); with the handout's switching 1 while the flag is set; 0 with handling off.
+    pub fn singularity_weights(&self) -> Weights {
+        let settings = &self.settings;
+        if !settings.singularity_handling {
+            Weights::default()
+        } else if settings.singularity_blend {
+            Weights::new(&SingularityFunctions::new(&self.state.q), &settings.singularity_bound)
+        } else {
+            let on = |flag: bool| if flag { 1.0 } else { 0.0 };
+            Weights { head: on(self.locks.head), elbow: on(self.locks.elbow), wrist: on(self.locks.wrist) }
+        }
     }
 
     /// The locks the controller considers itself in.

@@ -370,3 +370,23 @@ fn the_elbow_bends_away_from_the_shoulder_stop() {
         assert!(s.torque_ratio_peak <= 1.0, "side {side}: peak torque ratio {:.2}", s.torque_ratio_peak);
     }
 }
+
+#[dual_test]
+fn the_reported_weights_are_what_the_law_applies() {
+    // The wrist 3° from straight (inside its bound), the elbow 20° from straight (between its bound,
+    // 16°, and the blend band's edge, 24°), the head far from its cylinder.
+    let q = Joints::new(0.3, -0.8, elbow_straight_angle() - 20f64.to_radians(), 0.5, 3f64.to_radians(), 0.2);
+    let weights = |settings: Settings| {
+        let mut lab = Lab::new(settings).unwrap();
+        lab.reset(Some(q)).unwrap();
+        lab.state().singularity_weights
+    };
+    let blended = weights(Settings::default());
+    assert_eq!(blended.wrist, 1.0, "inside the wrist bound: {blended:?}");
+    assert!(blended.elbow > 0.0 && blended.elbow < 1.0, "the elbow inside its blend band only: {blended:?}");
+    assert_eq!(blended.head, 0.0, "the head outside its band: {blended:?}");
+    let switching = weights(Settings { singularity_blend: false, ..Settings::default() });
+    assert_eq!((switching.head, switching.elbow, switching.wrist), (0.0, 0.0, 1.0), "switching: the flags");
+    let off = weights(Settings { singularity_handling: false, ..Settings::default() });
+    assert_eq!((off.head, off.elbow, off.wrist), (0.0, 0.0, 0.0), "handling off applies none");
+}

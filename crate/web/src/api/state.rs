@@ -63,6 +63,7 @@ struct StateView<'a> {
     goal: Goal<'a>,
     joint_goal: &'a Joints,
     singularities: PerLock<bool>,
+    singularity_weights: PerLock<f64>,
     singularity_functions: PerLock<f64>,
     n_prime: u32,
     torque_ratio_peak: f64,
@@ -85,7 +86,7 @@ pub fn state_object(lab: &Lab) -> Object {
             force: push.force(&kin, &s.dq, lab.settings().push_stiffness),
         }
     });
-    let locks = s.singularities;
+    let (locks, w) = (s.singularities, s.singularity_weights);
     to_js(&StateView {
         time: s.time,
         mode: s.mode.name(),
@@ -102,6 +103,7 @@ pub fn state_object(lab: &Lab) -> Object {
         },
         joint_goal: &s.joint_goal,
         singularities: PerLock { head: locks.head, elbow: locks.elbow, wrist: locks.wrist },
+        singularity_weights: PerLock { head: w.head, elbow: w.elbow, wrist: w.wrist },
         singularity_functions: PerLock { head: f.head, elbow: f.elbow, wrist: f.wrist },
         n_prime: 6 - locks.count() as u32,
         torque_ratio_peak: s.torque_ratio_peak,
