@@ -30,15 +30,12 @@ impl Comparison {
         &self.lab
     }
 
-    /// Keeps B in step with `a` before a frame's ticks: when A was reset or loaded a preset (its time went
-    /// back, or its preset changed), B starts again from A's state; otherwise B takes A's settings (handling
-    /// off), mode and goals where they changed, and keeps its own motion.
+    /// Keeps B in step with `a` before a frame's ticks: B takes A's settings (handling off), mode and goals
+    /// where they changed, and keeps its own motion. After A is reset (or loads a preset, or a link is
+    /// restored) B starts again from A's state with `Comparison::new`: whoever resets A knows it
+    /// (`Session` does), so nothing here guesses a reset from time going back.
     pub fn follow(&mut self, a: &Lab) {
         let b = &mut self.lab;
-        if a.sim_state().time < b.sim_state().time || a.preset() != b.preset() {
-            *self = Self::new(a);
-            return;
-        }
         let settings = without_handling(a.settings());
         if *b.settings() != settings {
             let _ = b.set_settings(settings);

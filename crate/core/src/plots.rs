@@ -16,7 +16,7 @@ pub const CAPACITY: usize = 2400;
 
 /// One sample of the plotted quantities.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sample {
+pub struct PlotSample {
     /// Simulated time [s].
     pub time: f64,
     /// |τ commanded| / τ limit per joint (the peak over the ticks the sample covers).
@@ -36,7 +36,7 @@ pub fn sigma_min(kin: &Kinematics) -> f64 {
     kin.jacobian().singular_values().min()
 }
 
-impl Sample {
+impl PlotSample {
     /// The sample of `lab` now, with `peak` the torque demand to plot (e.g. the peak over a frame's ticks).
     pub fn of(lab: &Lab, peak: &Joints) -> Self {
         let state = lab.sim_state();
@@ -63,7 +63,7 @@ impl Sample {
 /// The last `WINDOW` seconds of samples, oldest first.
 #[derive(Clone, Debug)]
 pub struct History {
-    samples: VecDeque<Sample>,
+    samples: VecDeque<PlotSample>,
 }
 
 impl Default for History {
@@ -73,15 +73,12 @@ impl Default for History {
 }
 
 impl History {
-    /// Adds a sample. A sample earlier than the last one (the lab was reset) starts a new history; one at
-    /// the same time as the last (paused) replaces it. Samples older than the window are dropped.
-    pub fn push(&mut self, sample: Sample) {
-        match self.samples.back() {
-            Some(last) if sample.time < last.time => self.samples.clear(),
-            Some(last) if sample.time == last.time => {
-                self.samples.pop_back();
-            }
-            _ => {}
+    /// Adds a sample. One at the same time as the last (paused) replaces it. Samples older than the window
+    /// are dropped. A reset is not guessed from time going back: whoever resets the lab calls `clear`
+    /// (`Session` does).
+    pub fn push(&mut self, sample: PlotSample) {
+        if self.samples.back().is_some_and(|last| sample.time == last.time) {
+            self.samples.pop_back();
         }
         if self.samples.len() == CAPACITY {
             self.samples.pop_front();
@@ -92,13 +89,18 @@ impl History {
         }
     }
 
+    /// Forgets every sample (the lab was reset).
+    pub fn clear(&mut self) {
+        self.samples.clear();
+    }
+
     /// The samples, oldest first.
-    pub fn samples(&self) -> impl ExactSizeIterator<Item = &Sample> + Clone {
+    pub fn samples(&self) -> impl ExactSizeIterator<Item = &PlotSample> + Clone {
         self.samples.iter()
     }
 
     /// The newest sample.
-    pub fn last(&self) -> Option<&Sample> {
+    pub fn last(&self) -> Option<&PlotSample> {
         self.samples.back()
     }
 

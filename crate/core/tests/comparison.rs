@@ -1,5 +1,6 @@
-//! Pins the A/B comparison: B starts from A's state with handling off, follows A's goals, mode and resets,
-//! and on a singular preset fails the handout's basic test where A passes it.
+//! Pins the A/B comparison: B starts from A's state with handling off, follows A's goals, mode and settings,
+//! and on a singular preset fails the handout's basic test where A passes it. (That B restarts with each of
+//! A's resets is the session's job: tests/session.rs.)
 
 mod common;
 
@@ -34,7 +35,7 @@ fn b_runs_the_same_preset_with_handling_off_and_fails_where_a_passes() {
 }
 
 #[dual_test]
-fn b_follows_a_goal_mode_settings_and_reset() {
+fn b_follows_a_goal_mode_and_settings() {
     let mut a = Lab::new(Settings::default()).unwrap();
     a.set_mode(Mode::Goto);
     let mut b = Comparison::new(&a);
@@ -50,14 +51,10 @@ fn b_follows_a_goal_mode_settings_and_reset() {
     a.set_mode(Mode::Track);
     run(&mut a, &mut b, 0.1);
     assert_eq!(b.lab().mode(), Mode::Track);
-    // A reset (time goes back) restarts B from A's state.
-    a.reset(None).unwrap();
-    b.follow(&a);
-    assert_eq!(b.lab().sim_state().time, 0.0);
-    assert_eq!(b.lab().sim_state().q, a.sim_state().q);
-    // So does loading a preset, even without time going back.
+    // A restart from A's state (what the session does on a reset) puts B where A is.
     a.load_preset("elbow-lock-near").unwrap();
-    b.follow(&a);
+    let b = Comparison::new(&a);
     assert_eq!(b.lab().sim_state().q, a.sim_state().q);
+    assert_eq!(b.lab().sim_state().time, 0.0);
     assert_eq!(b.lab().preset(), a.preset());
 }

@@ -7,11 +7,11 @@ use common::{Rng, dual_test};
 use puma_core::Kinematics;
 use puma_core::control::modes::Mode;
 use puma_core::model::puma560::ready_pose;
-use puma_core::plots::{History, Sample, WINDOW, sigma_min};
+use puma_core::plots::{History, PlotSample, WINDOW, sigma_min};
 use puma_core::{Joints, Lab, Settings};
 
-fn sample(time: f64, locks: [bool; 3]) -> Sample {
-    Sample {
+fn sample(time: f64, locks: [bool; 3]) -> PlotSample {
+    PlotSample {
         time,
         torque_ratio: [0.0; 6],
         position_error: 0.0,
@@ -39,7 +39,7 @@ fn sigma_min_is_the_root_of_the_smallest_eigenvalue_of_j_transpose_j_and_zero_at
 }
 
 #[dual_test]
-fn the_history_keeps_the_last_window_and_restarts_when_time_goes_back() {
+fn the_history_keeps_the_last_window_and_restarts_when_cleared() {
     let mut h = History::default();
     // 15 s at 100 samples a second (frames): the window, not the capacity, decides.
     for k in 0..=1500 {
@@ -59,7 +59,9 @@ fn the_history_keeps_the_last_window_and_restarts_when_time_goes_back() {
     h.push(sample(15.0, [true, false, false]));
     assert_eq!(h.len(), n);
     assert_eq!(h.last().unwrap().locks, [true, false, false]);
-    // Reset: time goes back, and the history restarts.
+    // Reset: the session clears the history (tests/session.rs), and it restarts.
+    h.clear();
+    assert!(h.is_empty());
     h.push(sample(0.0, [false; 3]));
     assert_eq!(h.len(), 1);
 }
@@ -81,7 +83,7 @@ fn a_sample_of_the_lab_measures_the_distance_to_the_goal_of_the_current_mode() {
     lab.set_mode(Mode::Goto);
     let here = lab.state().pose.position;
     lab.set_goal(here + puma_core::Vec3::new(0.0, 0.1, 0.0), None).unwrap();
-    let s = Sample::of(&lab, &Joints::zeros());
+    let s = PlotSample::of(&lab, &Joints::zeros());
     assert!((s.position_error - 0.1).abs() < 1e-12, "goto: {}", s.position_error);
     assert_eq!(s.locks, [true, true, true], "the ready pose is in all three locks");
     assert!(s.sigma_min < 1e-12);
@@ -90,7 +92,7 @@ fn a_sample_of_the_lab_measures_the_distance_to_the_goal_of_the_current_mode() {
     let mut q = *lab.joint_goal();
     q[3] += 0.5;
     lab.set_joint_goal(q).unwrap();
-    let s = Sample::of(&lab, &Joints::from_element(0.5 * 97.6));
+    let s = PlotSample::of(&lab, &Joints::from_element(0.5 * 97.6));
     assert!(s.position_error < 1e-12, "q4 does not move the wrist centre: {}", s.position_error);
     // Turning q4 by 0.5 rad at s5 = 0 turns the wrist frame by 0.5 rad.
     assert!((s.orientation_error - 0.5).abs() < 1e-9, "orientation error {}", s.orientation_error);

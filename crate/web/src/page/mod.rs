@@ -410,7 +410,7 @@ impl View {
         let out = Object::new();
         let empty = puma_core::plots::History::default();
         let history = self.panel.as_ref().and_then(Panel::history).unwrap_or(&empty);
-        let column = |f: &dyn Fn(&puma_core::plots::Sample) -> f64| {
+        let column = |f: &dyn Fn(&puma_core::plots::PlotSample) -> f64| {
             let values: Vec<f64> = history.samples().map(f).collect();
             numbers(values.iter())
         };

@@ -424,7 +424,7 @@ impl Panel {
         self.pending_peak =
             self.pending_peak.zip_map(frame_peak, |p, t| if t.abs() > p.abs() { t } else { p });
         if let Some(plots) = self.plots.as_mut() {
-            plots.push(puma_core::plots::Sample::of(lab, frame_peak));
+            plots.push(puma_core::plots::PlotSample::of(lab, frame_peak));
         }
         // One part of the slower readouts per frame, so that no frame pays for all of them.
         match self.frames_since_readout {

@@ -2,7 +2,7 @@
 //! demand against its limit, the distance to the goal, and the smallest singular value of J with the
 //! periods in which each lock was on shaded in the lock's colour. The data is `plots::History`.
 
-use puma_core::plots::{History, Sample, WINDOW};
+use puma_core::plots::{History, PlotSample, WINDOW};
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, Document, Element, HtmlCanvasElement};
 
@@ -80,7 +80,7 @@ impl Plots {
     }
 
     /// Records a sample (every frame).
-    pub fn push(&mut self, sample: Sample) {
+    pub fn push(&mut self, sample: PlotSample) {
         self.history.push(sample);
     }
 
@@ -136,7 +136,7 @@ impl Plots {
     }
 
     /// Strokes one series (decimated to about one point per pixel column).
-    fn series(&self, a: Area, span: (f64, f64), top: f64, colour: &str, value: impl Fn(&Sample) -> f64) {
+    fn series(&self, a: Area, span: (f64, f64), top: f64, colour: &str, value: impl Fn(&PlotSample) -> f64) {
         let ctx = &self.ctx;
         let n = self.history.len();
         if n < 2 {
@@ -163,7 +163,7 @@ impl Plots {
         ctx.stroke();
     }
 
-    fn largest(&self, value: impl Fn(&Sample) -> f64) -> f64 {
+    fn largest(&self, value: impl Fn(&PlotSample) -> f64) -> f64 {
         self.history.samples().map(value).fold(0.0, f64::max)
     }
 
