@@ -36,7 +36,7 @@ pub const TRAIL_STEP: f64 = 0.002;
 pub enum Command {
     SetMode(Mode),
     /// The whole settings (the panel changes one field of what it read and sends them all).
-    SetSettings(Settings),
+    SetSettings(Box<Settings>),
     /// The joint-space modes' goal [rad].
     SetJointGoal(Joints),
     /// The operational-space goal (base frame).
@@ -194,7 +194,7 @@ impl Session {
         let lab = &mut self.lab;
         match command {
             Command::SetMode(mode) => lab.set_mode(mode),
-            Command::SetSettings(settings) => lab.set_settings(settings)?,
+            Command::SetSettings(settings) => lab.set_settings(*settings)?,
             Command::SetJointGoal(q) => lab.set_joint_goal(q)?,
             Command::SetGoal(goal) => lab.set_goal_pose(goal)?,
             Command::SetPush(push) => lab.set_push(push),

@@ -142,7 +142,7 @@ fn b_follows_a_and_restarts_with_every_reset() {
     s.apply(Command::SetGoal(goal)).unwrap();
     let mut settings = *s.lab().settings();
     settings.kp_op.fill(300.0);
-    s.apply(Command::SetSettings(settings)).unwrap();
+    s.apply(Command::SetSettings(Box::new(settings))).unwrap();
     run(&mut s, 30, 1.0 / 60.0);
     let b = s.comparison().unwrap();
     assert_eq!(b.goal(), s.lab().goal());

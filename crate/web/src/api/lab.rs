@@ -210,6 +210,9 @@ pub fn state_object(lab: &Lab) -> Object {
 #[derive(Debug)]
 pub struct JsLab {
     lab: Lab,
+    /// Resets made through this API (`reset`, `loadPreset`), so that the page's `Session`, which runs this
+    /// same lab each frame, counts a script's reset too (it cannot be guessed from time).
+    resets: u64,
 }
 
 impl JsLab {
@@ -222,6 +225,11 @@ impl JsLab {
     pub fn core_mut(&mut self) -> &mut Lab {
         &mut self.lab
     }
+
+    /// How many times a script reset the lab through this API (`reset`, `loadPreset`).
+    pub fn resets(&self) -> u64 {
+        self.resets
+    }
 }
 
 #[wasm_bindgen(js_class = Lab)]
@@ -230,7 +238,7 @@ impl JsLab {
     #[wasm_bindgen(constructor)]
     pub fn new(settings: JsValue) -> Result<JsLab, JsError> {
         let settings = apply_partial(&Settings::default(), &settings).map_err(|e| js_error("new Lab", &e))?;
-        Ok(JsLab { lab: Lab::new(settings).map_err(|e| js_error("new Lab", &e))? })
+        Ok(JsLab { lab: Lab::new(settings).map_err(|e| js_error("new Lab", &e))?, resets: 0 })
     }
 
     /// The full settings object.
@@ -276,7 +284,9 @@ impl JsLab {
         } else {
             Some(Joints::from(read_array::<6>("q", &q).map_err(|e| js_error("reset", &e))?))
         };
-        self.lab.reset(q).map_err(|e| js_error("reset", &e))
+        self.lab.reset(q).map_err(|e| js_error("reset", &e))?;
+        self.resets += 1;
+        Ok(())
     }
 
     /// Switches to the mode called `name`.
@@ -368,7 +378,9 @@ impl JsLab {
                 reason: format!("must be a string, got {}", describe(&name)),
             }));
         };
-        self.lab.load_preset(&name).map_err(fail)
+        self.lab.load_preset(&name).map_err(fail)?;
+        self.resets += 1;
+        Ok(())
     }
 
     /// The names of every mode.

@@ -1,5 +1,6 @@
 //! Pointer input: each DOM event becomes an `Input`, and the frame applies them in order: picking the gizmo
-//! or a link, orbiting, panning, pinching, dragging the goal and pushing the arm.
+//! or a link, orbiting, panning, pinching (the camera), and dragging the goal and pushing the arm (commands
+//! for the session).
 
 use super::View;
 use puma_core::camera::{OrbitCamera, Ray};
@@ -8,6 +9,7 @@ use puma_core::math::Vec3;
 use puma_core::model::kinematics::Kinematics;
 use puma_core::push::Push;
 use puma_core::scene::ArmSolids;
+use puma_core::session::Command;
 
 /// One pointer event, in canvas CSS pixels.
 #[derive(Clone, Copy, Debug)]
@@ -49,16 +51,16 @@ pub(super) struct Pointer {
 }
 
 impl View {
-    pub(super) fn apply_inputs(&mut self, lab: &mut puma_core::lab::Lab) {
+    pub(super) fn apply_inputs(&mut self) {
         let inputs = std::mem::take(&mut self.inputs);
         for input in &inputs {
-            self.apply(*input, lab);
+            self.apply(*input);
         }
         self.inputs = inputs;
         self.inputs.clear();
     }
 
-    fn apply(&mut self, input: Input, lab: &mut puma_core::lab::Lab) {
+    fn apply(&mut self, input: Input) {
         match input {
             Input::Down { id, x, y, button, shift } => {
                 self.pointers.retain(|p| p.id != id);
@@ -75,7 +77,7 @@ impl View {
                     None
                 };
                 let ray = self.ray(x, y);
-                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &ray)) {
+                self.gesture = match handle.and_then(|h| Drag::begin(h, *self.session.lab().goal(), &ray)) {
                     Some(drag) => Gesture::Drag(drag),
                     None if button == 2 || shift => Gesture::Pan,
                     // A link under the pointer is grabbed with the push spring; empty space orbits.
@@ -84,7 +86,7 @@ impl View {
                             let kin = Kinematics::new(&self.q);
                             let point = kin.base_from_link[link - 1].inverse_apply(&hit);
                             let push = Push { link, point, target: hit };
-                            lab.set_push(Some(push));
+                            let _ = self.session.apply(Command::SetPush(Some(push)));
                             Gesture::Push { link, point, plane_point: hit, plane_normal: -ray.direction }
                         }
                         None => Gesture::Orbit,
@@ -109,7 +111,7 @@ impl View {
                     Gesture::Drag(drag) => {
                         // A goal outside the accepted box is refused; the goal stays where it was.
                         if let Some(goal) = drag.update(&self.ray(x, y))
-                            && lab.set_goal_pose(goal).is_ok()
+                            && self.session.apply(Command::SetGoal(goal)).is_ok()
                         {
                             self.goal = goal;
                         }
@@ -121,7 +123,7 @@ impl View {
                         if along.abs() > 1e-9 {
                             let target = ray.at((plane_point - ray.origin).dot(&plane_normal) / along);
                             if let Ok(push) = Push::new(link as f64, point, target) {
-                                lab.set_push(Some(push));
+                                let _ = self.session.apply(Command::SetPush(Some(push)));
                             }
                         }
                     }
@@ -135,7 +137,7 @@ impl View {
             Input::Up { id } => {
                 self.pointers.retain(|p| p.id != id);
                 if matches!(self.gesture, Gesture::Push { .. }) {
-                    lab.set_push(None);
+                    let _ = self.session.apply(Command::SetPush(None));
                 }
                 self.gesture = Gesture::Idle;
                 self.set_cursor();

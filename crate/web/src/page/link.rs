@@ -1,13 +1,14 @@
 //! The shareable link: the page's URL hash and the lab kept in step (`share` encodes and decodes).
 
 use super::View;
+use puma_core::session::Command;
 use wasm_bindgen::JsValue;
 
 impl View {
     /// Keeps the page's link and the lab in step: on the first frame (and after the user edits the link)
     /// the hash is applied to the lab, with a notice naming whatever in it was not used; every few frames
     /// the lab's state is written back to the hash (replacing the history entry, so Back still leaves).
-    pub(super) fn sync_link(&mut self, lab: &mut puma_core::lab::Lab) {
+    pub(super) fn sync_link(&mut self) {
         let Some(window) = web_sys::window() else { return };
         let location_hash = window.location().hash().unwrap_or_default();
         let edited = self.hash_changed.replace(false)
@@ -16,7 +17,8 @@ impl View {
             let text = location_hash.trim_start_matches('#');
             if !text.is_empty() {
                 let (shared, problems) = puma_core::share::decode(text);
-                puma_core::share::apply(lab, &shared);
+                // A restore counts as a reset (the trail, history and comparison restart); it cannot fail.
+                let _ = self.session.apply(Command::Restore(Box::new(shared)));
                 if let Some(panel) = self.panel.as_mut() {
                     panel.notice(&problems);
                 }
@@ -25,7 +27,7 @@ impl View {
         }
         self.frames += 1;
         if self.frames.is_multiple_of(4) {
-            let hash = puma_core::share::encode(lab);
+            let hash = puma_core::share::encode(self.session.lab());
             if self.hash.as_deref() != Some(hash.as_str()) {
                 if let Ok(history) = window.history() {
                     history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{hash}"))).ok();

@@ -1,25 +1,33 @@
-//! The lab panel (the course GUI): mode buttons, settings, singularity indicators, readouts, presets and
-//! the run controls. This module alone owns the panel's DOM. Its listeners only queue `Command`s, which the
-//! frame loop applies to the lab; each frame the panel then reads the lab's state back (one-way).
+//! The lab panel (the course GUI): one widget per section (run controls, modes, singularities, state,
+//! plots, joint goal, scenarios, settings), the status strip and the keyboard. This module alone owns the
+//! panel's DOM. Its listeners only queue `Intent`s; the frame loop turns each into a command for the
+//! `Session` (`Panel::command`), and each frame the panel reads the session back (`Panel::update`). The
+//! panel never changes the lab itself.
 
+use super::plots::Plots;
 use puma_core::control::modes::Mode;
-use puma_core::lab::Lab;
-use puma_core::model::puma560::{Q_MAX, Q_MIN};
-use puma_core::model::singularity_functions::SingularityFunctions;
-use puma_core::settings::{Field, Settings};
+use puma_core::math::Joints;
+use puma_core::session::{Command, Session};
+use puma_core::settings::{Access, Field, Settings};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{Document, Element, HtmlElement, HtmlInputElement};
+use web_sys::{Document, Element};
 
 mod hud;
+mod joint_goal;
 mod keys;
+mod locks;
+mod modes;
+mod readouts;
+mod run;
+mod scenarios;
 mod settings_form;
 
-/// What a panel control asks for.
+/// What a panel control (or key) asked for, as the DOM event gave it.
 #[derive(Clone, Debug)]
-pub enum Command {
+pub enum Intent {
     Mode(Mode),
     /// A numeric setting (one joint's entry of a six-vector, or all of it), as typed.
     Number(&'static Field, Option<usize>, String),
@@ -41,51 +49,65 @@ pub enum Command {
     TogglePanel,
 }
 
-/// The panel: its elements and the listeners that keep them alive.
-pub struct Panel {
-    document: Document,
-    commands: Rc<RefCell<Vec<Command>>>,
-    listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
-    readout: Element,
-    bars: Vec<(HtmlElement, Element)>,
-    /// The keyboard help overlay, the speed field and the speed the keys step from.
-    help: Option<Element>,
-    speed_input: Option<HtmlInputElement>,
-    speed: Rc<std::cell::Cell<f64>>,
-    /// The status strip over the 3D view (mode, time, lock chips, peak torque ratio), so that what matters
-    /// stays in sight while the panel is scrolled to the settings.
-    hud: Option<(Element, Vec<Element>, Element)>,
-    /// The A/B checkbox and the line that compares B with A.
-    compare: Option<(HtmlInputElement, Element)>,
-    /// The pause button (pressed while paused).
-    pause_button: Option<Element>,
-    /// The settings the controls last showed.
-    shown_settings: Option<Settings>,
-    /// Each joint's q and q̇ cells.
-    joint_readouts: Vec<(Element, Element)>,
-    /// The mode buttons, the three lock lights and the measures line, kept so that a frame touches the DOM
-    /// only where something changed.
-    mode_buttons: Vec<(Mode, Element)>,
-    lights: Vec<Element>,
-    measures: Option<Element>,
-    shown: (Option<Mode>, [bool; 3]),
-    /// The joint-goal sliders and their value labels, and the goal they last showed.
-    joint_goal: Vec<(HtmlInputElement, Element)>,
-    shown_joint_goal: Option<puma_core::math::Joints>,
-    /// Readout refreshes each bar stays red after its joint's demand exceeded the limit (a peak hold, so
-    /// that a one-tick spike is seen).
-    red_hold: [u32; 6],
-    /// Each joint's peak torque demand since the bars were last written, and which part of the readouts
-    /// the next frame writes (0 to `READOUT_EVERY` − 1).
-    pending_peak: puma_core::math::Joints,
-    frames_since_readout: u32,
-    /// The live plots, when the page can draw 2D canvases.
-    plots: Option<super::plots::Plots>,
-    paused: bool,
+/// What the panel asks of the page, for one intent.
+#[derive(Clone, Debug)]
+pub enum Emitted {
+    /// A command for the session.
+    Session(Command),
+    /// New settings from a settings control; the page applies them and hands the outcome back with
+    /// `Panel::settings_applied`. `reason` names the control whose reason line shows a refusal.
+    Settings { settings: Box<Settings>, reason: Option<&'static str> },
+    /// Put the camera back where it started.
+    ResetView,
 }
 
-/// How many readout refreshes a bar stays red after an exceedance (about a second).
-const RED_HOLD_REFRESHES: u32 = 8;
+/// The panel's event listeners and the intents they queue.
+pub(super) struct Events {
+    intents: Rc<RefCell<Vec<Intent>>>,
+    listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
+}
+
+impl Events {
+    /// Listens for `event` on `target`, queueing the intent `make` reads from it (if any).
+    fn listen(
+        &mut self,
+        target: &Element,
+        event: &str,
+        make: impl Fn(&web_sys::Event) -> Option<Intent> + 'static,
+    ) {
+        let intents = Rc::clone(&self.intents);
+        let listener = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+            if let Some(intent) = make(&e) {
+                intents.borrow_mut().push(intent);
+            }
+        });
+        target.add_event_listener_with_callback(event, listener.as_ref().unchecked_ref()).expect("listen");
+        self.listeners.push(listener);
+    }
+}
+
+/// The panel: one widget per section, and the listeners that keep them alive.
+pub struct Panel {
+    document: Document,
+    events: Events,
+    run: run::RunControls,
+    modes: modes::ModeButtons,
+    locks: locks::Singularities,
+    readouts: readouts::Readouts,
+    /// The live plots, when the page can draw 2D canvases.
+    plots: Option<Plots>,
+    joint_goal: joint_goal::JointGoal,
+    scenarios: scenarios::Scenarios,
+    settings: settings_form::SettingsForm,
+    keys: keys::Keyboard,
+    /// The status strip over the 3D view, when the page has a `.stage`.
+    hud: Option<hud::Hud>,
+    /// Each joint's peak torque demand since the bars were last written, and which part of the readouts
+    /// the next frame writes (0 to `READOUT_EVERY` − 1).
+    pending_peak: Joints,
+    frames_since_readout: u32,
+}
+
 /// The numeric readouts, the bars (with the status strip), the plots and the A/B line are each rewritten
 /// every this many frames (about 15 times a second, as fast as numbers can be read), one of them per frame;
 /// the lights and the mode buttons follow every frame. Text written every frame made the page re-lay-out
@@ -95,7 +117,7 @@ const READOUT_EVERY: u32 = 4;
 
 impl core::fmt::Debug for Panel {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("Panel").field("paused", &self.paused).finish_non_exhaustive()
+        f.debug_struct("Panel").finish_non_exhaustive()
     }
 }
 
@@ -114,405 +136,194 @@ fn append(parent: &Element, child: &Element) {
     parent.append_child(child).expect("append");
 }
 
+/// A titled section appended to `root`.
+fn section(document: &Document, root: &Element, title: &str) -> Element {
+    let section = element(document, "section", "", "");
+    append(&section, &element(document, "h2", "", title));
+    append(root, &section);
+    section
+}
+
+/// A labelled number input with its unit and range shown, and a place for a refusal's reason.
+fn number_input(
+    d: &Document,
+    name: &str,
+    label: &str,
+    unit: &str,
+    (min, max): (f64, f64),
+    value: f64,
+) -> (Element, Element) {
+    let row = element(d, "label", "number", "");
+    append(&row, &element(d, "span", "name", label));
+    let input = d.create_element("input").expect("input");
+    input.set_attribute("type", "number").ok();
+    input.set_attribute("step", "any").ok();
+    input.set_attribute("min", &min.to_string()).ok();
+    input.set_attribute("max", &max.to_string()).ok();
+    input.set_attribute("value", &value.to_string()).ok();
+    input.set_attribute("aria-label", &format!("{label} [{unit}], {min} to {max}")).ok();
+    input.set_id(&format!("setting-{name}"));
+    append(&row, &input);
+    append(&row, &element(d, "span", "unit", &format!("{unit} ({min} – {max})")));
+    let reason = element(d, "span", "reason", "");
+    reason.set_attribute("data-reason", name).ok();
+    reason.set_attribute("role", "alert").ok();
+    append(&row, &reason);
+    (row, input)
+}
+
+/// "true" or "false", for `aria-pressed`, `data-active` and the like.
+fn flag(on: bool) -> &'static str {
+    if on { "true" } else { "false" }
+}
+
 impl Panel {
     /// Builds the panel inside the element `#panel`; `None` when the page has none.
     pub fn new(document: &Document) -> Option<Self> {
         let root = document.get_element_by_id("panel")?;
-        let mut panel = Panel {
+        let d = document;
+        let mut events = Events { intents: Rc::new(RefCell::new(Vec::new())), listeners: Vec::new() };
+        let run = run::RunControls::new(d, &root, &mut events);
+        let modes = modes::ModeButtons::new(d, &root, &mut events);
+        let locks = locks::Singularities::new(d, &root);
+        let readouts = readouts::Readouts::new(d, &root);
+        let plots = Plots::new(d, &section(d, &root, "Plots (last 10 s)"));
+        let joint_goal = joint_goal::JointGoal::new(d, &root, &mut events);
+        let scenarios = scenarios::Scenarios::new(d, &root, &mut events);
+        let settings = settings_form::SettingsForm::new(d, &root, &mut events);
+        let keys = keys::Keyboard::new(d, &mut events);
+        let hud = hud::Hud::new(d);
+        Some(Panel {
             document: document.clone(),
-            commands: Rc::new(RefCell::new(Vec::new())),
-            listeners: Vec::new(),
-            readout: element(document, "div", "readout", ""),
-            bars: Vec::new(),
-            joint_readouts: Vec::new(),
-            shown_settings: None,
-            help: None,
-            speed_input: None,
-            speed: Rc::new(std::cell::Cell::new(1.0)),
-            pause_button: None,
-            compare: None,
-            hud: None,
-            mode_buttons: Vec::new(),
-            lights: Vec::new(),
-            measures: None,
-            shown: (None, [false; 3]),
-            joint_goal: Vec::new(),
-            shown_joint_goal: None,
-            red_hold: [0; 6],
-            pending_peak: puma_core::math::Joints::zeros(),
+            events,
+            run,
+            modes,
+            locks,
+            readouts,
+            plots,
+            joint_goal,
+            scenarios,
+            settings,
+            keys,
+            hud,
+            pending_peak: Joints::zeros(),
             frames_since_readout: 0,
-            plots: None,
-            paused: false,
-        };
-        panel.build(&root);
-        panel.build_keyboard();
-        panel.build_hud();
-        Some(panel)
+        })
     }
 
-    fn listen(
+    /// The intents queued since the last frame, oldest first.
+    pub fn take_intents(&mut self) -> Vec<Intent> {
+        std::mem::take(&mut *self.events.intents.borrow_mut())
+    }
+
+    /// What `intent` asks of the page, read against the session as it is now (after the intents before
+    /// it). The panel's own intents (the help, collapsing the panel) and a number that does not parse
+    /// are handled here and ask nothing.
+    pub fn command(&mut self, intent: Intent, session: &Session) -> Option<Emitted> {
+        let lab = session.lab();
+        Some(match intent {
+            Intent::Mode(mode) => Emitted::Session(Command::SetMode(mode)),
+            Intent::Number(f, index, text) => {
+                let mut next = *lab.settings();
+                match text.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() => {
+                        if !f.set_number(&mut next, index, x) {
+                            return None;
+                        }
+                        Emitted::Settings { settings: Box::new(next), reason: Some(f.name) }
+                    }
+                    _ => {
+                        self.settings_applied(
+                            Some(f.name),
+                            Err(format!("'{text}' is not a number")),
+                            lab.settings(),
+                        );
+                        return None;
+                    }
+                }
+            }
+            Intent::Flag(f, value) => {
+                let Access::Flag(_, set) = f.access else { return None };
+                let mut next = *lab.settings();
+                *set(&mut next) = value;
+                Emitted::Settings { settings: Box::new(next), reason: None }
+            }
+            Intent::JointGoal(i, value) => {
+                let mut goal = *lab.joint_goal();
+                goal[i] = value;
+                Emitted::Session(Command::SetJointGoal(goal))
+            }
+            Intent::Preset(name) => Emitted::Session(Command::LoadPreset(name)),
+            Intent::Reset => Emitted::Session(Command::Reset(None)),
+            Intent::TogglePause => Emitted::Session(Command::Pause(None)),
+            Intent::Step => Emitted::Session(Command::Step),
+            Intent::Speed(speed) => Emitted::Session(Command::SetSpeed(speed)),
+            Intent::Compare(on) => Emitted::Session(Command::Compare(on)),
+            Intent::ResetView => Emitted::ResetView,
+            Intent::Help(show) => {
+                self.keys.help(show);
+                return None;
+            }
+            Intent::TogglePanel => {
+                self.keys.toggle_panel(&self.document);
+                return None;
+            }
+        })
+    }
+
+    /// Shows how settings from a control fared: the refusal's reason in `reason`'s line (cleared when
+    /// accepted), and what the lab now has in every control (the old value after a refusal; all six after
+    /// a per-joint change).
+    pub fn settings_applied(
         &mut self,
-        target: &Element,
-        event: &str,
-        make: impl Fn(&web_sys::Event) -> Option<Command> + 'static,
+        reason: Option<&'static str>,
+        result: Result<(), String>,
+        now: &Settings,
     ) {
-        let commands = Rc::clone(&self.commands);
-        let listener = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
-            if let Some(command) = make(&e) {
-                commands.borrow_mut().push(command);
-            }
-        });
-        target.add_event_listener_with_callback(event, listener.as_ref().unchecked_ref()).expect("listen");
-        self.listeners.push(listener);
+        if let Some(name) = reason {
+            self.settings.reason(&self.document, name, result.as_ref().err().map_or("", String::as_str));
+        }
+        self.settings.show(&self.document, now);
     }
 
-    fn section(&self, root: &Element, title: &str) -> Element {
-        let section = element(&self.document, "section", "", "");
-        append(&section, &element(&self.document, "h2", "", title));
-        append(root, &section);
-        section
-    }
-
-    fn build(&mut self, root: &Element) {
-        let d = self.document.clone();
-        // Run controls.
-        let run = self.section(root, "Run");
-        let row = element(&d, "div", "row", "");
-        for (label, action, title) in [
-            ("Pause", "pause", "Pause or run the simulation"),
-            ("Step", "step", "Advance one servo tick"),
-            ("Reset", "reset", "Back to the home pose"),
-        ] {
-            let b = element(&d, "button", "", label);
-            b.set_attribute("data-action", action).ok();
-            b.set_attribute("title", title).ok();
-            b.set_attribute("type", "button").ok();
-            append(&row, &b);
-            if action == "pause" {
-                b.set_attribute("aria-pressed", "false").ok();
-                self.pause_button = Some(b.clone());
-            }
-            self.listen(&b, "click", move |_| match action {
-                "pause" => Some(Command::TogglePause),
-                "step" => Some(Command::Step),
-                _ => Some(Command::Reset),
-            });
-        }
-        append(&run, &row);
-        let speed = self.number_input("speed", "Speed", "×", (0.1, 4.0), 1.0);
-        append(&run, &speed.0);
-        self.speed_input = speed.1.clone().dyn_into().ok();
-        self.listen(&speed.1, "change", |e| {
-            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-            input.value().parse::<f64>().ok().filter(|x| (0.1..=4.0).contains(x)).map(Command::Speed)
-        });
-
-        // Modes.
-        let modes = self.section(root, "Controller mode");
-        let grid = element(&d, "div", "grid", "");
-        for mode in Mode::ALL {
-            let b = element(&d, "button", "mode", mode.name());
-            b.set_attribute("data-mode", mode.name()).ok();
-            b.set_attribute("type", "button").ok();
-            b.set_attribute("aria-pressed", "false").ok();
-            append(&grid, &b);
-            self.listen(&b, "click", move |_| Some(Command::Mode(mode)));
-            self.mode_buttons.push((mode, b));
-        }
-        append(&modes, &grid);
-
-        // Singularities.
-        let sing = self.section(root, "Singularities");
-        for (name, label) in [("head", "HEAD LOCK"), ("elbow", "ELBOW LOCK"), ("wrist", "WRIST LOCK")] {
-            let light = element(&d, "div", "light", label);
-            light.set_attribute("data-singularity", name).ok();
-            light.set_attribute("data-active", "false").ok();
-            light.set_attribute("role", "status").ok();
-            append(&sing, &light);
-            self.lights.push(light);
-        }
-        let measures = element(&d, "div", "measures", "");
-        measures.set_id("singularity-measures");
-        append(&sing, &measures);
-        self.measures = Some(measures);
-
-        // Readouts: a line of time and pose, then one row per joint with q, q̇ and the torque bar.
-        let state = self.section(root, "State");
-        append(&state, &self.readout);
-        let header = element(&d, "div", "bar-row header", "");
-        for text in ["", "q [°]", "q̇ [°/s]", "|τ| / limit", "τ [N·m]"] {
-            append(&header, &element(&d, "span", "", text));
-        }
-        append(&state, &header);
-        for i in 0..6 {
-            let row = element(&d, "div", "bar-row", "");
-            append(&row, &element(&d, "span", "bar-label", &format!("{}", i + 1)));
-            let q = element(&d, "span", "num", "");
-            let dq = element(&d, "span", "num", "");
-            append(&row, &q);
-            append(&row, &dq);
-            let track = element(&d, "div", "bar-track", "");
-            let bar: HtmlElement = element(&d, "div", "bar", "").dyn_into().expect("div");
-            bar.set_attribute("data-torque-bar", &(i + 1).to_string()).ok();
-            bar.set_attribute("role", "meter").ok();
-            bar.set_attribute("aria-label", &format!("joint {} torque demand over its limit", i + 1)).ok();
-            append(&track, &bar);
-            append(&row, &track);
-            let value = element(&d, "span", "bar-value num", "");
-            append(&row, &value);
-            append(&state, &row);
-            self.bars.push((bar, value));
-            self.joint_readouts.push((q, dq));
-        }
-
-        // Live plots.
-        let plots = self.section(root, "Plots (last 10 s)");
-        self.plots = super::plots::Plots::new(&d, &plots);
-
-        // Joint goal (the joint-space modes' goal), one slider per joint over its range.
-        let goal = self.section(root, "Joint goal");
-        for i in 0..6 {
-            let row = element(&d, "label", "slider", "");
-            append(&row, &element(&d, "span", "name", &format!("q{}", i + 1)));
-            let input: HtmlInputElement =
-                d.create_element("input").expect("input").dyn_into().expect("input");
-            input.set_type("range");
-            input.set_attribute("min", &Q_MIN[i].to_string()).ok();
-            input.set_attribute("max", &Q_MAX[i].to_string()).ok();
-            // Continuous: a fixed step would snap values to the range's minimum plus multiples of it.
-            input.set_attribute("step", "any").ok();
-            input.set_attribute("data-joint-goal", &i.to_string()).ok();
-            input.set_attribute("aria-label", &format!("joint {} goal [rad]", i + 1)).ok();
-            append(&row, &input);
-            let value = element(&d, "span", "unit", "");
-            append(&row, &value);
-            append(&goal, &row);
-            self.listen(&input, "input", move |e| {
-                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-                input.value().parse::<f64>().ok().map(|x| Command::JointGoal(i, x))
-            });
-            self.joint_goal.push((input, value));
-        }
-
-        // Presets.
-        let presets = self.section(root, "Scenarios");
-        let grid = element(&d, "div", "grid", "");
-        for preset in puma_core::presets::presets() {
-            let b = element(&d, "button", "preset", preset.name);
-            b.set_attribute("data-preset", preset.name).ok();
-            b.set_attribute("title", preset.description).ok();
-            b.set_attribute("type", "button").ok();
-            append(&grid, &b);
-            let name = preset.name;
-            self.listen(&b, "click", move |_| Some(Command::Preset(name)));
-        }
-        append(&presets, &grid);
-        let wrapper = element(&d, "label", "flag", "");
-        let compare: HtmlInputElement = d.create_element("input").expect("input").dyn_into().expect("input");
-        compare.set_type("checkbox");
-        compare.set_attribute("data-compare", "").ok();
-        append(&wrapper, &compare);
-        append(
-            &wrapper,
-            &element(&d, "span", "", "A/B: also run a translucent red arm with singularity handling off"),
-        );
-        append(&presets, &wrapper);
-        self.listen(&compare, "change", |e| {
-            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-            Some(Command::Compare(Some(input.checked())))
-        });
-        let readout = element(&d, "div", "measures", "");
-        readout.set_id("comparison-readout");
-        append(&presets, &readout);
-        self.compare = Some((compare, readout));
-
-        self.build_settings(root);
-    }
-
-    /// Shows whether the A/B comparison is on (the key and the checkbox both switch it).
-    pub fn set_comparing(&self, on: bool) {
-        if let Some((input, readout)) = &self.compare {
-            input.set_checked(on);
-            if !on {
-                readout.set_text_content(None);
-            }
-        }
-    }
-
-    /// The line comparing B (handling off) with A: peak torque ratio and distance to the goal.
-    fn write_comparison(&self, a: &Lab, b: Option<&Lab>) {
-        let (Some((_, readout)), Some(b)) = (&self.compare, b) else { return };
-        let distance = |lab: &Lab| (lab.state().pose.position - lab.goal().position).norm();
-        readout.set_text_content(Some(&format!(
-            "handling on (solid): peak torque ratio {:.2}, {:.3} m from the goal · handling off (red): {:.2}, {:.3} m{}",
-            a.state().torque_ratio_peak,
-            distance(a),
-            b.state().torque_ratio_peak,
-            distance(b),
-            if b.state().diverged { " (diverged)" } else { "" },
-        )));
-    }
-
-    /// Records the simulation speed (for the + and − keys and the speed field).
-    pub fn set_speed(&self, speed: f64) {
-        self.speed.set(speed);
-        if let Some(input) = &self.speed_input {
-            input.set_value(&speed.to_string());
-        }
-    }
-
-    /// A labelled number input with its unit and range shown, and a place for a refusal's reason.
-    fn number_input(
-        &self,
-        name: &str,
-        label: &str,
-        unit: &str,
-        (min, max): (f64, f64),
-        value: f64,
-    ) -> (Element, Element) {
-        let d = &self.document;
-        let row = element(d, "label", "number", "");
-        append(&row, &element(d, "span", "name", label));
-        let input = d.create_element("input").expect("input");
-        input.set_attribute("type", "number").ok();
-        input.set_attribute("step", "any").ok();
-        input.set_attribute("min", &min.to_string()).ok();
-        input.set_attribute("max", &max.to_string()).ok();
-        input.set_attribute("value", &value.to_string()).ok();
-        input.set_attribute("aria-label", &format!("{label} [{unit}], {min} to {max}")).ok();
-        input.set_id(&format!("setting-{name}"));
-        append(&row, &input);
-        append(&row, &element(d, "span", "unit", &format!("{unit} ({min} – {max})")));
-        let reason = element(d, "span", "reason", "");
-        reason.set_attribute("data-reason", name).ok();
-        reason.set_attribute("role", "alert").ok();
-        append(&row, &reason);
-        (row, input)
-    }
-
-    /// The commands queued since the last frame.
-    pub fn take_commands(&mut self) -> Vec<Command> {
-        std::mem::take(&mut *self.commands.borrow_mut())
-    }
-
-    /// Shows the lab's state: every frame the mode buttons and the lock lights (each only when it changed);
-    /// every `READOUT_EVERY` frames the joint-goal sliders, the measures, the readouts and the torque bars.
-    /// The bars show each joint's peak demand over the frames since they were last written, red when it
-    /// exceeds the limit with the limit switch off (the handout's basic test failing, visibly).
-    pub fn update(
-        &mut self,
-        lab: &Lab,
-        frame_peak: &puma_core::math::Joints,
-        real_time_factor: f64,
-        comparison: Option<&Lab>,
-    ) {
-        let mode = lab.mode();
+    /// Shows the session's state: every frame the mode buttons, the lock lights and the run controls (each
+    /// only when it changed); every `READOUT_EVERY` frames the readouts, the torque bars, the plots and the
+    /// A/B line, one of them per frame. The bars show each joint's peak demand over the frames since they
+    /// were last written, red when it exceeds the limit with the limit switch off (the handout's basic
+    /// test failing, visibly).
+    pub fn update(&mut self, session: &Session) {
+        let lab = session.lab();
+        self.modes.show(lab.mode());
         let locks = lab.locks();
-        let locks = [locks.head, locks.elbow, locks.wrist];
-        if self.shown.0 != Some(mode) {
-            for (m, button) in &self.mode_buttons {
-                button.set_attribute("aria-pressed", if *m == mode { "true" } else { "false" }).ok();
-            }
-            self.shown.0 = Some(mode);
-        }
-        if self.shown.1 != locks {
-            for (light, active) in self.lights.iter().zip(locks) {
-                light.set_attribute("data-active", if active { "true" } else { "false" }).ok();
-            }
-            self.shown.1 = locks;
-        }
+        self.locks.show_lights([locks.head, locks.elbow, locks.wrist]);
+        self.run.show(session.paused(), session.speed());
+        self.keys.set_speed(session.speed());
+        self.scenarios.show_comparing(session.comparison().is_some());
+        let frame_peak = session.peak();
         self.pending_peak =
             self.pending_peak.zip_map(frame_peak, |p, t| if t.abs() > p.abs() { t } else { p });
-        if let Some(plots) = self.plots.as_mut() {
-            plots.push(puma_core::plots::PlotSample::of(lab, frame_peak));
-        }
-        // One part of the slower readouts per frame, so that no frame pays for all of them.
         match self.frames_since_readout {
-            0 => self.write_readouts(lab, real_time_factor),
+            0 => {
+                self.settings.follow(&self.document, lab.settings());
+                self.joint_goal.show(lab.joint_goal());
+                self.locks.show_measures(lab);
+                self.readouts.show(lab, session.real_time_factor(), session.paused());
+            }
             1 => {
-                let peak = std::mem::replace(&mut self.pending_peak, puma_core::math::Joints::zeros());
-                self.write_bars(lab, &peak);
-                self.write_hud(lab);
+                let peak = std::mem::replace(&mut self.pending_peak, Joints::zeros());
+                self.readouts.show_bars(lab, &peak);
+                if let Some(hud) = &self.hud {
+                    hud.show(lab, session.paused());
+                }
             }
             2 => {
                 if let Some(plots) = self.plots.as_mut() {
-                    plots.draw();
+                    plots.draw(session.history());
                 }
             }
-            _ => self.write_comparison(lab, comparison),
+            _ => self.scenarios.show_comparison(lab, session.comparison()),
         }
         self.frames_since_readout = (self.frames_since_readout + 1) % READOUT_EVERY;
-    }
-
-    /// Writes the numeric readouts: the settings controls (when the settings changed), the joint-goal
-    /// sliders, the measures, the state line and each joint's q and q̇.
-    fn write_readouts(&mut self, lab: &Lab, real_time_factor: f64) {
-        if self.shown_settings != Some(*lab.settings()) {
-            self.show_settings(lab.settings());
-        }
-        let s = lab.state();
-        let settings = lab.settings();
-        if self.shown_joint_goal != Some(s.joint_goal) {
-            for (i, (input, value)) in self.joint_goal.iter().enumerate() {
-                input.set_value(&s.joint_goal[i].to_string());
-                value.set_text_content(Some(&format!("{:.1}°", s.joint_goal[i].to_degrees())));
-            }
-            self.shown_joint_goal = Some(s.joint_goal);
-        }
-        let f = SingularityFunctions::new(&s.q);
-        let b = settings.singularity_bound;
-        if let Some(m) = &self.measures {
-            m.set_text_content(Some(&format!(
-                "n′ = {} · head {:+.3} m (bound {}) · elbow {:+.3} m (bound {}) · wrist {:+.3} (bound {})",
-                6 - s.singularities.count(),
-                f.head,
-                b.head,
-                f.elbow,
-                b.elbow,
-                f.wrist,
-                b.wrist
-            )));
-        }
-        let p = s.pose.position;
-        let o = s.pose.orientation;
-        self.readout.set_text_content(Some(&format!(
-            "t {:.3} s   ×{:.2} real time{}\nwrist [m]  ({:+.4}, {:+.4}, {:+.4})\nR06 [w x y z] ({:+.3}, {:+.3}, {:+.3}, {:+.3})\npeak torque ratio since reset {:.2}{}",
-            s.time,
-            real_time_factor,
-            if self.paused { "   (paused)" } else { "" },
-            p.x,
-            p.y,
-            p.z,
-            o.w,
-            o.i,
-            o.j,
-            o.k,
-            s.torque_ratio_peak,
-            if s.diverged { format!("\n{}", s.message) } else { String::new() }
-        )));
-        for (i, (q, dq)) in self.joint_readouts.iter().enumerate() {
-            q.set_text_content(Some(&format!("{:.1}", s.q[i].to_degrees())));
-            dq.set_text_content(Some(&format!("{:.1}", s.dq[i].to_degrees())));
-        }
-    }
-
-    /// Writes the torque bars: each joint's peak demand since they were last written, red (held for about a
-    /// second) when it exceeded the limit with the limit switch off.
-    fn write_bars(&mut self, lab: &Lab, peak: &puma_core::math::Joints) {
-        let settings = lab.settings();
-        for (i, (bar, value)) in self.bars.iter().enumerate() {
-            let ratio = peak[i].abs() / settings.torque_limits[i];
-            // A transform, not a width: it changes no layout.
-            bar.style().set_property("transform", &format!("scaleX({:.3})", ratio.min(1.0))).ok();
-            let hold = &mut self.red_hold[i];
-            *hold = if ratio > 1.0 && !settings.torque_limit {
-                RED_HOLD_REFRESHES
-            } else {
-                hold.saturating_sub(1)
-            };
-            bar.set_attribute("data-over", if *hold > 0 { "true" } else { "false" }).ok();
-            value.set_text_content(Some(&format!("{:+.1}", peak[i])));
-        }
     }
 
     /// Shows what a shared link held that could not be used (as text, never as HTML), or hides the notice
@@ -539,20 +350,6 @@ impl Panel {
     pub fn measure(&mut self) {
         if let Some(plots) = self.plots.as_mut() {
             plots.measure();
-        }
-    }
-
-    /// The plots' history, when there are plots.
-    pub fn history(&self) -> Option<&puma_core::plots::History> {
-        self.plots.as_ref().map(super::plots::Plots::history)
-    }
-
-    /// Records whether the simulation is paused (for the readout).
-    pub fn set_paused(&mut self, paused: bool) {
-        self.paused = paused;
-        if let Some(b) = &self.pause_button {
-            b.set_attribute("aria-pressed", if paused { "true" } else { "false" }).ok();
-            b.set_text_content(Some(if paused { "Run" } else { "Pause" }));
         }
     }
 }

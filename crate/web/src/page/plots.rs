@@ -1,6 +1,7 @@
 //! The live plots: one 2D canvas in the panel with three panes over the last 10 s: each joint's torque
 //! demand against its limit, the distance to the goal, and the smallest singular value of J with the
-//! periods in which each lock was on shaded in the lock's colour. The data is `plots::History`.
+//! periods in which each lock was on shaded in the lock's colour. The data is the session's
+//! `plots::History`.
 
 use puma_core::plots::{History, PlotSample, WINDOW};
 use wasm_bindgen::JsCast;
@@ -23,11 +24,10 @@ const PANES: usize = 3;
 const TITLE: f64 = 14.0;
 const LEFT: f64 = 34.0;
 
-/// The plots' canvas and the history it draws.
+/// The plots' canvas.
 pub struct Plots {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
-    history: History,
     /// The canvas's CSS width, measured at the start of a frame (before the panel writes to the DOM).
     css_width: f64,
     dash: wasm_bindgen::JsValue,
@@ -36,7 +36,7 @@ pub struct Plots {
 
 impl core::fmt::Debug for Plots {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("Plots").field("samples", &self.history.len()).finish_non_exhaustive()
+        f.debug_struct("Plots").field("css_width", &self.css_width).finish_non_exhaustive()
     }
 }
 
@@ -71,7 +71,7 @@ impl Plots {
             canvas.get_context_with_context_options("2d", &options).ok()??.dyn_into().ok()?;
         let dash = js_sys::Array::of2(&4.0.into(), &3.0.into()).into();
         let solid = js_sys::Array::new().into();
-        Some(Self { canvas, ctx, history: History::default(), css_width: 0.0, dash, solid })
+        Some(Self { canvas, ctx, css_width: 0.0, dash, solid })
     }
 
     /// Reads the canvas's CSS width (call before any DOM write in the frame).
@@ -79,18 +79,8 @@ impl Plots {
         self.css_width = f64::from(self.canvas.client_width());
     }
 
-    /// Records a sample (every frame).
-    pub fn push(&mut self, sample: PlotSample) {
-        self.history.push(sample);
-    }
-
-    /// The recorded history.
-    pub fn history(&self) -> &History {
-        &self.history
-    }
-
-    /// Redraws the three panes.
-    pub fn draw(&mut self) {
+    /// Redraws the three panes from `history`.
+    pub fn draw(&mut self, history: &History) {
         if self.css_width < 1.0 {
             return; // hidden (collapsed panel)
         }
@@ -112,11 +102,11 @@ impl Plots {
             w: self.css_width - LEFT - 4.0,
             h: pane_h - TITLE - 8.0,
         };
-        let t_end = self.history.last().map_or(WINDOW, |s| s.time.max(WINDOW));
+        let t_end = history.last().map_or(WINDOW, |s| s.time.max(WINDOW));
         let span = (t_end - WINDOW, t_end);
-        self.torque_pane(area(0), span);
-        self.distance_pane(area(1), span);
-        self.sigma_pane(area(2), span);
+        self.torque_pane(history, area(0), span);
+        self.distance_pane(history, area(1), span);
+        self.sigma_pane(history, area(2), span);
     }
 
     fn frame(&self, a: Area, title: &[(&str, &str)], top: f64) {
@@ -136,9 +126,17 @@ impl Plots {
     }
 
     /// Strokes one series (decimated to about one point per pixel column).
-    fn series(&self, a: Area, span: (f64, f64), top: f64, colour: &str, value: impl Fn(&PlotSample) -> f64) {
+    fn series(
+        &self,
+        history: &History,
+        a: Area,
+        span: (f64, f64),
+        top: f64,
+        colour: &str,
+        value: impl Fn(&PlotSample) -> f64,
+    ) {
         let ctx = &self.ctx;
-        let n = self.history.len();
+        let n = history.len();
         if n < 2 {
             return;
         }
@@ -147,7 +145,7 @@ impl Plots {
         ctx.set_line_width(1.25);
         ctx.begin_path();
         let mut first = true;
-        for (i, s) in self.history.samples().enumerate() {
+        for (i, s) in history.samples().enumerate() {
             if i % every != 0 && i != n - 1 {
                 continue;
             }
@@ -163,12 +161,12 @@ impl Plots {
         ctx.stroke();
     }
 
-    fn largest(&self, value: impl Fn(&PlotSample) -> f64) -> f64 {
-        self.history.samples().map(value).fold(0.0, f64::max)
+    fn largest(history: &History, value: impl Fn(&PlotSample) -> f64) -> f64 {
+        history.samples().map(value).fold(0.0, f64::max)
     }
 
-    fn torque_pane(&self, a: Area, span: (f64, f64)) {
-        let peak = self.largest(|s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
+    fn torque_pane(&self, history: &History, a: Area, span: (f64, f64)) {
+        let peak = Self::largest(history, |s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
         let top = nice_top(peak.max(1.2));
         let labels: Vec<(String, &str)> = (0..6).map(|i| (format!("τ{}", i + 1), JOINT_COLOURS[i])).collect();
         let mut title: Vec<(&str, &str)> = vec![("|τ| / limit", TEXT_COLOUR)];
@@ -185,12 +183,12 @@ impl Plots {
         ctx.stroke();
         ctx.set_line_dash(&self.solid).ok();
         for (i, colour) in JOINT_COLOURS.iter().enumerate() {
-            self.series(a, span, top, colour, |s| s.torque_ratio[i]);
+            self.series(history, a, span, top, colour, |s| s.torque_ratio[i]);
         }
     }
 
-    fn distance_pane(&self, a: Area, span: (f64, f64)) {
-        let top = nice_top(self.largest(|s| s.position_error.max(s.orientation_error)).max(0.01));
+    fn distance_pane(&self, history: &History, a: Area, span: (f64, f64)) {
+        let top = nice_top(Self::largest(history, |s| s.position_error.max(s.orientation_error)).max(0.01));
         self.frame(
             a,
             &[
@@ -200,17 +198,17 @@ impl Plots {
             ],
             top,
         );
-        self.series(a, span, top, POSITION_COLOUR, |s| s.position_error);
-        self.series(a, span, top, ORIENTATION_COLOUR, |s| s.orientation_error);
+        self.series(history, a, span, top, POSITION_COLOUR, |s| s.position_error);
+        self.series(history, a, span, top, ORIENTATION_COLOUR, |s| s.orientation_error);
     }
 
-    fn sigma_pane(&self, a: Area, span: (f64, f64)) {
-        let top = nice_top(self.largest(|s| s.sigma_min).max(0.05));
+    fn sigma_pane(&self, history: &History, a: Area, span: (f64, f64)) {
+        let top = nice_top(Self::largest(history, |s| s.sigma_min).max(0.05));
         let ctx = &self.ctx;
         // The lock periods, shaded: each lock in its own third of the height so overlaps stay visible.
         for (k, colour) in LOCK_COLOURS.iter().enumerate() {
             ctx.set_fill_style_str(colour);
-            for (t0, t1) in self.history.lock_spans(k) {
+            for (t0, t1) in history.lock_spans(k) {
                 let x0 = a.x + ((t0 - span.0) / WINDOW).max(0.0) * a.w;
                 let x1 = a.x + ((t1 - span.0) / WINDOW).max(0.0) * a.w;
                 ctx.fill_rect(x0, a.y + a.h * k as f64 / 3.0, (x1 - x0).max(1.0), a.h / 3.0);
@@ -227,7 +225,7 @@ impl Plots {
             ],
             top,
         );
-        self.series(a, span, top, SIGMA_COLOUR, |s| s.sigma_min);
+        self.series(history, a, span, top, SIGMA_COLOUR, |s| s.sigma_min);
     }
 }
 

@@ -1,11 +1,12 @@
 //! The keyboard: the shortcuts (one table, also shown in the help overlay), the help overlay with the
 //! lab's steps, and collapsing the panel.
 
-use super::{Command, Panel, append, element};
+use super::{Events, Intent, append, element};
 use puma_core::control::modes::Mode;
+use std::cell::Cell;
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
-use web_sys::Element;
+use web_sys::{Document, Element};
 
 /// The keyboard shortcuts as the help lists them: the key and what it does (`command_for_key` maps the
 /// keys).
@@ -40,85 +41,90 @@ const LAB_STEPS: [&str; 5] = [
 const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0];
 
 /// What key `key` asks for, with the speed now `speed`.
-fn command_for_key(key: &str, speed: f64) -> Option<Command> {
+fn command_for_key(key: &str, speed: f64) -> Option<Intent> {
     let step = |up: bool| {
         let next = if up {
             SPEEDS.iter().copied().find(|s| *s > speed + 1e-9).unwrap_or(speed)
         } else {
             SPEEDS.iter().rev().copied().find(|s| *s < speed - 1e-9).unwrap_or(speed)
         };
-        Command::Speed(next)
+        Intent::Speed(next)
     };
     Some(match key {
-        " " => Command::TogglePause,
-        "." => Command::Step,
-        "r" | "R" => Command::Reset,
-        "f" | "F" => Command::Mode(Mode::Float),
-        "h" | "H" => Command::Mode(Mode::Hold),
-        "j" | "J" => Command::Mode(Mode::JGoto),
-        "g" | "G" => Command::Mode(Mode::Goto),
-        "t" | "T" => Command::Mode(Mode::Track),
-        "v" | "V" => Command::ResetView,
-        "b" | "B" => Command::Compare(None),
-        "p" | "P" => Command::TogglePanel,
+        " " => Intent::TogglePause,
+        "." => Intent::Step,
+        "r" | "R" => Intent::Reset,
+        "f" | "F" => Intent::Mode(Mode::Float),
+        "h" | "H" => Intent::Mode(Mode::Hold),
+        "j" | "J" => Intent::Mode(Mode::JGoto),
+        "g" | "G" => Intent::Mode(Mode::Goto),
+        "t" | "T" => Intent::Mode(Mode::Track),
+        "v" | "V" => Intent::ResetView,
+        "b" | "B" => Intent::Compare(None),
+        "p" | "P" => Intent::TogglePanel,
         "+" | "=" => step(true),
         "-" => step(false),
-        "?" => Command::Help(None),
-        "Escape" => Command::Help(Some(false)),
+        "?" => Intent::Help(None),
+        "Escape" => Intent::Help(Some(false)),
         digit => {
             let n: usize = digit.parse().ok().filter(|n| (1..=9).contains(n))?;
-            Command::Preset(puma_core::presets::presets().get(n - 1)?.name)
+            Intent::Preset(puma_core::presets::presets().get(n - 1)?.name)
         }
     })
 }
 
-impl Panel {
+/// The help overlay and the speed the + and − keys step from.
+pub(super) struct Keyboard {
+    help: Option<Element>,
+    speed: Rc<Cell<f64>>,
+}
+
+impl Keyboard {
     /// The keyboard shortcuts (on the document, ignored while typing in a field or with a modifier held)
     /// and the help overlay that lists them.
-    pub(super) fn build_keyboard(&mut self) {
-        let d = self.document.clone();
-        let Some(body) = d.body() else { return };
-        let help = element(&d, "div", "help", "");
+    pub(super) fn new(d: &Document, events: &mut Events) -> Self {
+        let speed = Rc::new(Cell::new(1.0));
+        let Some(body) = d.body() else { return Self { help: None, speed } };
+        let help = element(d, "div", "help", "");
         help.set_id("help");
         help.set_attribute("role", "dialog").ok();
         help.set_attribute("aria-modal", "false").ok();
         help.set_attribute("aria-labelledby", "help-title").ok();
         help.set_attribute("hidden", "").ok();
-        let title = element(&d, "h2", "", "Keyboard shortcuts");
+        let title = element(d, "h2", "", "Keyboard shortcuts");
         title.set_id("help-title");
         append(&help, &title);
-        let table = element(&d, "table", "", "");
+        let table = element(d, "table", "", "");
         for (key, what) in SHORTCUTS {
-            let row = element(&d, "tr", "", "");
-            let k = element(&d, "td", "", "");
-            append(&k, &element(&d, "kbd", "", key));
+            let row = element(d, "tr", "", "");
+            let k = element(d, "td", "", "");
+            append(&k, &element(d, "kbd", "", key));
             append(&row, &k);
-            append(&row, &element(&d, "td", "", what));
+            append(&row, &element(d, "td", "", what));
             append(&table, &row);
         }
         append(&help, &table);
-        append(&help, &element(&d, "h2", "", "Doing the lab"));
-        let steps = element(&d, "ol", "steps", "");
+        append(&help, &element(d, "h2", "", "Doing the lab"));
+        let steps = element(d, "ol", "steps", "");
         for step in LAB_STEPS {
-            append(&steps, &element(&d, "li", "", step));
+            append(&steps, &element(d, "li", "", step));
         }
         append(&help, &steps);
-        let close = element(&d, "button", "", "Close");
+        let close = element(d, "button", "", "Close");
         close.set_attribute("type", "button").ok();
         close.set_attribute("data-action", "close-help").ok();
         append(&help, &close);
-        self.listen(&close, "click", |_| Some(Command::Help(Some(false))));
+        events.listen(&close, "click", |_| Some(Intent::Help(Some(false))));
         body.append_child(&help).ok();
-        self.help = Some(help);
         if let Some(button) = d.get_element_by_id("help-button") {
-            self.listen(&button, "click", |_| Some(Command::Help(None)));
+            events.listen(&button, "click", |_| Some(Intent::Help(None)));
         }
         if let Some(button) = d.get_element_by_id("panel-toggle") {
-            self.listen(&button, "click", |_| Some(Command::TogglePanel));
+            events.listen(&button, "click", |_| Some(Intent::TogglePanel));
         }
-        let speed = Rc::clone(&self.speed);
+        let key_speed = Rc::clone(&speed);
         let document: Element = d.document_element().expect("document element");
-        self.listen(&document, "keydown", move |e| {
+        events.listen(&document, "keydown", move |e| {
             let e: &web_sys::KeyboardEvent = e.dyn_ref()?;
             if e.ctrl_key() || e.meta_key() || e.alt_key() || (e.repeat() && e.key() != ".") {
                 return None;
@@ -130,25 +136,31 @@ impl Panel {
             if typing {
                 return None;
             }
-            let command = command_for_key(&e.key(), speed.get())?;
+            let command = command_for_key(&e.key(), key_speed.get())?;
             e.prevent_default();
             Some(command)
         });
+        Self { help: Some(help), speed }
+    }
+
+    /// Records the simulation speed (for the + and − keys).
+    pub(super) fn set_speed(&self, speed: f64) {
+        self.speed.set(speed);
     }
 
     /// Collapses the panel (the view takes the whole width) or expands it again.
-    pub fn toggle_panel(&self) {
-        let Some(body) = self.document.body() else { return };
+    pub(super) fn toggle_panel(&self, document: &Document) {
+        let Some(body) = document.body() else { return };
         let collapsed = body.get_attribute("data-panel").as_deref() == Some("collapsed");
         body.set_attribute("data-panel", if collapsed { "open" } else { "collapsed" }).ok();
-        if let Some(button) = self.document.get_element_by_id("panel-toggle") {
+        if let Some(button) = document.get_element_by_id("panel-toggle") {
             button.set_attribute("aria-expanded", if collapsed { "true" } else { "false" }).ok();
             button.set_text_content(Some(if collapsed { "Hide panel" } else { "Show panel" }));
         }
     }
 
     /// Shows, hides or toggles the keyboard help.
-    pub fn help(&self, show: Option<bool>) {
+    pub(super) fn help(&self, show: Option<bool>) {
         if let Some(help) = &self.help {
             let show = show.unwrap_or_else(|| help.has_attribute("hidden"));
             if show {

@@ -2,23 +2,27 @@
 //! number field per number, and for a six-vector one field for all six plus one per joint (or axis);
 //! applying what is typed, refusing bad values visibly, and showing settings changed from anywhere.
 
-use super::{Command, Panel, append, element};
-use puma_core::lab::Lab;
+use super::{Events, Intent, append, element, number_input, section};
 use puma_core::settings::{Access, FIELDS, Field, Settings};
 use wasm_bindgen::JsCast;
-use web_sys::{Element, HtmlInputElement};
+use web_sys::{Document, Element, HtmlInputElement};
 
 /// How the per-entry fields of a six-vector setting are named: per joint, or per operational-space axis.
 const JOINTS: (&str, [&str; 6]) = ("joint", ["1", "2", "3", "4", "5", "6"]);
 const OP_AXES: (&str, [&str; 6]) = ("axis", ["x", "y", "z", "rx", "ry", "rz"]);
 
-impl Panel {
+/// The settings controls (found by their `data-setting` name) and the settings they last showed.
+pub(super) struct SettingsForm {
+    shown: Option<Settings>,
+}
+
+impl SettingsForm {
     /// Builds the Settings section in `root`.
-    pub(super) fn build_settings(&mut self, root: &Element) {
-        let d = self.document.clone();
+    pub(super) fn new(d: &Document, root: &Element, events: &mut Events) -> Self {
+        let d = d.clone();
         // Settings, from the settings table: a checkbox per switch, a number field per number, and for a
         // six-vector one field that sets all six plus, folded away, one per joint (or axis).
-        let settings = self.section(root, "Settings");
+        let settings = section(&d, root, "Settings");
         let defaults = Settings::default();
         for f in &FIELDS {
             match f.access {
@@ -32,23 +36,23 @@ impl Panel {
                     append(&wrapper, &input);
                     append(&wrapper, &element(&d, "span", "", f.label));
                     append(&settings, &wrapper);
-                    self.listen(&input, "change", move |e| {
+                    events.listen(&input, "change", move |e| {
                         let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-                        Some(Command::Flag(f, input.checked()))
+                        Some(Intent::Flag(f, input.checked()))
                     });
                 }
                 Access::Number(get, _) => {
-                    let (row, input) = self.number_input(f.name, f.label, f.unit, f.range, get(&defaults));
+                    let (row, input) = number_input(&d, f.name, f.label, f.unit, f.range, get(&defaults));
                     input.set_attribute("data-setting", f.name).ok();
                     append(&settings, &row);
-                    self.listen_number(&input, f, None);
+                    listen_number(events, &input, f, None);
                 }
                 Access::Six(get, _) => {
-                    let (row, input) = self.number_input(f.name, f.label, f.unit, f.range, get(&defaults)[0]);
+                    let (row, input) = number_input(&d, f.name, f.label, f.unit, f.range, get(&defaults)[0]);
                     input.set_attribute("title", "Sets all six; open “per joint” to set one").ok();
                     input.set_attribute("data-setting", f.name).ok();
                     append(&settings, &row);
-                    self.listen_number(&input, f, None);
+                    listen_number(events, &input, f, None);
                     let details = element(&d, "details", "per-joint", "");
                     let axes = if f.name.ends_with("Op") { OP_AXES } else { JOINTS };
                     append(&details, &element(&d, "summary", "", &format!("{} per {}", f.label, axes.0)));
@@ -75,61 +79,36 @@ impl Panel {
                             .ok();
                         append(&cell, &input);
                         append(&grid, &cell);
-                        self.listen_number(&input, f, Some(i));
+                        listen_number(events, &input, f, Some(i));
                     }
                     append(&details, &grid);
                     append(&settings, &details);
                 }
             }
         }
+        Self { shown: None }
     }
 
-    fn listen_number(&mut self, input: &Element, f: &'static Field, index: Option<usize>) {
-        self.listen(input, "change", move |e| {
-            let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-            Some(Command::Number(f, index, input.value()))
-        });
-    }
-
-    fn reason(&self, name: &str, text: &str) {
-        if let Ok(Some(e)) = self.document.query_selector(&format!("[data-reason=\"{name}\"]")) {
+    /// Shows the reason a setting was refused in `name`'s reason line (empty when accepted).
+    pub(super) fn reason(&self, document: &Document, name: &str, text: &str) {
+        if let Ok(Some(e)) = document.query_selector(&format!("[data-reason=\"{name}\"]")) {
             e.set_text_content(Some(text));
         }
     }
 
-    /// Applies a numeric setting typed into the panel (joint `index` of a six-vector, or all of it): refused
-    /// with a visible reason (and the old value put back) when it is not a number or out of range.
-    pub fn apply_number(&mut self, lab: &mut Lab, f: &'static Field, index: Option<usize>, text: &str) {
-        let mut next = *lab.settings();
-        let result = match text.trim().parse::<f64>() {
-            Ok(x) if x.is_finite() => {
-                if !f.set_number(&mut next, index, x) {
-                    return;
-                }
-                lab.set_settings(next).map_err(|e| e.to_string())
-            }
-            _ => Err(format!("'{text}' is not a number")),
-        };
-        self.reason(f.name, result.as_ref().err().map_or("", String::as_str));
-        // Show what the lab now has (the old value after a refusal; all six after a per-joint change).
-        self.show_settings(lab.settings());
-    }
-
-    /// Applies a boolean setting.
-    pub fn apply_flag(&mut self, lab: &mut Lab, f: &'static Field, value: bool) {
-        if let Access::Flag(_, set) = f.access {
-            let mut next = *lab.settings();
-            *set(&mut next) = value;
-            let _ = lab.set_settings(next);
+    /// Shows `settings` when they differ from what the controls last showed (changed by a script or a
+    /// link).
+    pub(super) fn follow(&mut self, document: &Document, settings: &Settings) {
+        if self.shown != Some(*settings) {
+            self.show(document, settings);
         }
-        self.show_settings(lab.settings());
     }
 
     /// Puts `settings` into every settings control (after a change from the panel, a script or a link).
-    pub(super) fn show_settings(&mut self, settings: &Settings) {
-        self.shown_settings = Some(*settings);
+    pub(super) fn show(&mut self, document: &Document, settings: &Settings) {
+        self.shown = Some(*settings);
         let input = |name: &str| -> Option<HtmlInputElement> {
-            self.document.query_selector(&format!("[data-setting=\"{name}\"]")).ok()??.dyn_into().ok()
+            document.query_selector(&format!("[data-setting=\"{name}\"]")).ok()??.dyn_into().ok()
         };
         for f in &FIELDS {
             match f.access {
@@ -160,4 +139,11 @@ impl Panel {
             }
         }
     }
+}
+
+fn listen_number(events: &mut Events, input: &Element, f: &'static Field, index: Option<usize>) {
+    events.listen(input, "change", move |e| {
+        let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+        Some(Intent::Number(f, index, input.value()))
+    });
 }

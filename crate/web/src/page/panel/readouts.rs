@@ -1,0 +1,101 @@
+//! The State section: a line of time, real-time factor and pose, then one row per joint with q, q̇ and the
+//! torque bar (each joint's peak demand against its limit, red when over it with the limit switch off).
+
+use super::{append, element, flag, section};
+use puma_core::lab::Lab;
+use puma_core::math::Joints;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, Element, HtmlElement};
+
+/// How many readout refreshes a bar stays red after an exceedance (about a second).
+const RED_HOLD_REFRESHES: u32 = 8;
+
+/// The state line, each joint's q and q̇ cells and its torque bar with its value.
+pub(super) struct Readouts {
+    line: Element,
+    joints: Vec<(Element, Element)>,
+    bars: Vec<(HtmlElement, Element)>,
+    /// Readout refreshes each bar stays red after its joint's demand exceeded the limit (a peak hold, so
+    /// that a one-tick spike is seen).
+    red_hold: [u32; 6],
+}
+
+impl Readouts {
+    pub(super) fn new(d: &Document, root: &Element) -> Self {
+        let state = section(d, root, "State");
+        let line = element(d, "div", "readout", "");
+        append(&state, &line);
+        let header = element(d, "div", "bar-row header", "");
+        for text in ["", "q [°]", "q̇ [°/s]", "|τ| / limit", "τ [N·m]"] {
+            append(&header, &element(d, "span", "", text));
+        }
+        append(&state, &header);
+        let (mut joints, mut bars) = (Vec::new(), Vec::new());
+        for i in 0..6 {
+            let row = element(d, "div", "bar-row", "");
+            append(&row, &element(d, "span", "bar-label", &format!("{}", i + 1)));
+            let q = element(d, "span", "num", "");
+            let dq = element(d, "span", "num", "");
+            append(&row, &q);
+            append(&row, &dq);
+            let track = element(d, "div", "bar-track", "");
+            let bar: HtmlElement = element(d, "div", "bar", "").dyn_into().expect("div");
+            bar.set_attribute("data-torque-bar", &(i + 1).to_string()).ok();
+            bar.set_attribute("role", "meter").ok();
+            bar.set_attribute("aria-label", &format!("joint {} torque demand over its limit", i + 1)).ok();
+            append(&track, &bar);
+            append(&row, &track);
+            let value = element(d, "span", "bar-value num", "");
+            append(&row, &value);
+            append(&state, &row);
+            bars.push((bar, value));
+            joints.push((q, dq));
+        }
+        Self { line, joints, bars, red_hold: [0; 6] }
+    }
+
+    /// Writes the state line and each joint's q and q̇.
+    pub(super) fn show(&self, lab: &Lab, real_time_factor: f64, paused: bool) {
+        let s = lab.state();
+        let p = s.pose.position;
+        let o = s.pose.orientation;
+        self.line.set_text_content(Some(&format!(
+            "t {:.3} s   ×{:.2} real time{}\nwrist [m]  ({:+.4}, {:+.4}, {:+.4})\nR06 [w x y z] ({:+.3}, {:+.3}, {:+.3}, {:+.3})\npeak torque ratio since reset {:.2}{}",
+            s.time,
+            real_time_factor,
+            if paused { "   (paused)" } else { "" },
+            p.x,
+            p.y,
+            p.z,
+            o.w,
+            o.i,
+            o.j,
+            o.k,
+            s.torque_ratio_peak,
+            if s.diverged { format!("\n{}", s.message) } else { String::new() }
+        )));
+        for (i, (q, dq)) in self.joints.iter().enumerate() {
+            q.set_text_content(Some(&format!("{:.1}", s.q[i].to_degrees())));
+            dq.set_text_content(Some(&format!("{:.1}", s.dq[i].to_degrees())));
+        }
+    }
+
+    /// Writes the torque bars: each joint's peak demand since they were last written, red (held for about a
+    /// second) when it exceeded the limit with the limit switch off.
+    pub(super) fn show_bars(&mut self, lab: &Lab, peak: &Joints) {
+        let settings = lab.settings();
+        for (i, (bar, value)) in self.bars.iter().enumerate() {
+            let ratio = peak[i].abs() / settings.torque_limits[i];
+            // A transform, not a width: it changes no layout.
+            bar.style().set_property("transform", &format!("scaleX({:.3})", ratio.min(1.0))).ok();
+            let hold = &mut self.red_hold[i];
+            *hold = if ratio > 1.0 && !settings.torque_limit {
+                RED_HOLD_REFRESHES
+            } else {
+                hold.saturating_sub(1)
+            };
+            bar.set_attribute("data-over", flag(*hold > 0)).ok();
+            value.set_text_content(Some(&format!("{:+.1}", peak[i])));
+        }
+    }
+}
