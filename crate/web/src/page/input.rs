@@ -10,6 +10,7 @@ use puma_core::model::kinematics::Kinematics;
 use puma_core::push::Push;
 use puma_core::scene::ArmSolids;
 use puma_core::session::Command;
+use wasm_bindgen::prelude::*;
 
 /// One pointer event, in canvas CSS pixels.
 #[derive(Clone, Copy, Debug)]
@@ -50,7 +51,43 @@ pub(super) struct Pointer {
     y: f64,
 }
 
+/// The DOM's pointer events, queued for the next frame (`main.js` forwards them).
+#[wasm_bindgen]
 impl View {
+    /// A pointer went down at canvas CSS pixel (x, y) with `button` (0 left, 2 right), shift held or not.
+    #[wasm_bindgen(js_name = pointerDown)]
+    pub fn pointer_down(&mut self, id: i32, x: f64, y: f64, button: i16, shift: bool) {
+        self.inputs.push(Input::Down { id, x, y, button, shift });
+    }
+
+    /// A pointer moved to canvas CSS pixel (x, y).
+    #[wasm_bindgen(js_name = pointerMove)]
+    pub fn pointer_move(&mut self, id: i32, x: f64, y: f64) {
+        self.inputs.push(Input::Move { id, x, y });
+    }
+
+    /// A pointer went up (or was cancelled).
+    #[wasm_bindgen(js_name = pointerUp)]
+    pub fn pointer_up(&mut self, id: i32) {
+        self.inputs.push(Input::Up { id });
+    }
+
+    /// The wheel turned by `delta` (pixels; positive zooms out).
+    pub fn wheel(&mut self, delta: f64) {
+        if delta.is_finite() {
+            self.inputs.push(Input::Wheel { delta });
+        }
+    }
+
+    /// Puts the camera back where it started.
+    #[wasm_bindgen(js_name = resetView)]
+    pub fn reset_view(&mut self) {
+        self.inputs.push(Input::ResetView);
+    }
+}
+
+impl View {
+    /// Applies the pointer input queued since the last frame, in order.
     pub(super) fn apply_inputs(&mut self) {
         let inputs = std::mem::take(&mut self.inputs);
         for input in &inputs {

@@ -42,7 +42,6 @@ fn install_panic_hook() {
     });
 }
 
-pub use puma_core::session::MAX_FRAME_TIME;
 /// Drawing-buffer pixels per device pixel on a software rasteriser (SwiftShader, llvmpipe). Each pixel
 /// there costs CPU time on the cores the page runs on; at 0.75 the frame's main-thread time (p95) roughly
 /// halved headless, and the browser's upscaling softens the picture only slightly. GPUs draw at 1.
@@ -247,39 +246,8 @@ impl View {
         Ok(())
     }
 
-    /// A pointer went down at canvas CSS pixel (x, y) with `button` (0 left, 2 right), shift held or not.
-    #[wasm_bindgen(js_name = pointerDown)]
-    pub fn pointer_down(&mut self, id: i32, x: f64, y: f64, button: i16, shift: bool) {
-        self.inputs.push(Input::Down { id, x, y, button, shift });
-    }
-
-    /// A pointer moved to canvas CSS pixel (x, y).
-    #[wasm_bindgen(js_name = pointerMove)]
-    pub fn pointer_move(&mut self, id: i32, x: f64, y: f64) {
-        self.inputs.push(Input::Move { id, x, y });
-    }
-
-    /// A pointer went up (or was cancelled).
-    #[wasm_bindgen(js_name = pointerUp)]
-    pub fn pointer_up(&mut self, id: i32) {
-        self.inputs.push(Input::Up { id });
-    }
-
-    /// The wheel turned by `delta` (pixels; positive zooms out).
-    pub fn wheel(&mut self, delta: f64) {
-        if delta.is_finite() {
-            self.inputs.push(Input::Wheel { delta });
-        }
-    }
-
-    /// Puts the camera back where it started.
-    #[wasm_bindgen(js_name = resetView)]
-    pub fn reset_view(&mut self) {
-        self.inputs.push(Input::ResetView);
-    }
-
     /// One animation frame: applies the queued input, steps `lab` by `elapsed` real seconds at its servo
-    /// rate (at most `MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
+    /// rate (at most `session::MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let t_start = now();
         // `window.lab` holds the lab between frames, so that scripts drive the lab the page shows; the
@@ -322,8 +290,7 @@ impl View {
             panel.update(&self.session);
         }
         let t_panel = now();
-        let lab = self.session.lab();
-        self.q = lab.sim_state().q;
+        self.q = self.session.lab().sim_state().q;
         let kin = Kinematics::new(&self.q);
         self.follow();
         let lab = self.session.lab();
