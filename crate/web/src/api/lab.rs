@@ -19,6 +19,9 @@ use wasm_bindgen::prelude::*;
 #[derive(Debug)]
 pub struct JsLab {
     lab: Lab,
+    /// Resets made through this API (`reset`, `loadPreset`), so that the page's `Session`, which runs this
+    /// same lab each frame, counts a script's reset too (it cannot be guessed from time).
+    resets: u64,
 }
 
 impl JsLab {
@@ -31,6 +34,11 @@ impl JsLab {
     pub fn core_mut(&mut self) -> &mut Lab {
         &mut self.lab
     }
+
+    /// How many times a script reset the lab through this API (`reset`, `loadPreset`).
+    pub fn resets(&self) -> u64 {
+        self.resets
+    }
 }
 
 #[wasm_bindgen(js_class = Lab)]
@@ -39,7 +47,7 @@ impl JsLab {
     #[wasm_bindgen(constructor)]
     pub fn new(settings: JsValue) -> Result<JsLab, JsError> {
         let settings = read_partial(&Settings::default(), &settings).map_err(|e| js_error("new Lab", &e))?;
-        Ok(JsLab { lab: Lab::new(settings).map_err(|e| js_error("new Lab", &e))? })
+        Ok(JsLab { lab: Lab::new(settings).map_err(|e| js_error("new Lab", &e))?, resets: 0 })
     }
 
     /// The full settings object.
@@ -85,7 +93,9 @@ impl JsLab {
         } else {
             Some(Joints::from(read_array::<6>("q", &q).map_err(|e| js_error("reset", &e))?))
         };
-        self.lab.reset(q).map_err(|e| js_error("reset", &e))
+        self.lab.reset(q).map_err(|e| js_error("reset", &e))?;
+        self.resets += 1;
+        Ok(())
     }
 
     /// Switches to the mode called `name`.
@@ -166,7 +176,9 @@ impl JsLab {
                 reason: format!("must be a string, got {}", describe(&name)),
             }));
         };
-        self.lab.load_preset(&name).map_err(fail)
+        self.lab.load_preset(&name).map_err(fail)?;
+        self.resets += 1;
+        Ok(())
     }
 
     /// The names of every mode.

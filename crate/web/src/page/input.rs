@@ -1,5 +1,6 @@
 //! Pointer input: each DOM event becomes an `Input`, and the frame applies them in order: picking the gizmo
-//! or a link, orbiting, panning, pinching, dragging the goal and pushing the arm.
+//! or a link, orbiting, panning, pinching (the camera), and dragging the goal and pushing the arm (commands
+//! for the session).
 
 use super::View;
 use puma_core::camera::{OrbitCamera, Ray};
@@ -8,6 +9,8 @@ use puma_core::math::Vec3;
 use puma_core::model::kinematics::Kinematics;
 use puma_core::push::Push;
 use puma_core::scene::ArmSolids;
+use puma_core::session::Command;
+use wasm_bindgen::prelude::*;
 
 /// One pointer event, in canvas CSS pixels.
 #[derive(Clone, Copy, Debug)]
@@ -48,17 +51,53 @@ pub(super) struct Pointer {
     y: f64,
 }
 
+/// The DOM's pointer events, queued for the next frame (`main.js` forwards them).
+#[wasm_bindgen]
 impl View {
-    pub(super) fn apply_inputs(&mut self, lab: &mut puma_core::lab::Lab) {
+    /// A pointer went down at canvas CSS pixel (x, y) with `button` (0 left, 2 right), shift held or not.
+    #[wasm_bindgen(js_name = pointerDown)]
+    pub fn pointer_down(&mut self, id: i32, x: f64, y: f64, button: i16, shift: bool) {
+        self.inputs.push(Input::Down { id, x, y, button, shift });
+    }
+
+    /// A pointer moved to canvas CSS pixel (x, y).
+    #[wasm_bindgen(js_name = pointerMove)]
+    pub fn pointer_move(&mut self, id: i32, x: f64, y: f64) {
+        self.inputs.push(Input::Move { id, x, y });
+    }
+
+    /// A pointer went up (or was cancelled).
+    #[wasm_bindgen(js_name = pointerUp)]
+    pub fn pointer_up(&mut self, id: i32) {
+        self.inputs.push(Input::Up { id });
+    }
+
+    /// The wheel turned by `delta` (pixels; positive zooms out).
+    pub fn wheel(&mut self, delta: f64) {
+        if delta.is_finite() {
+            self.inputs.push(Input::Wheel { delta });
+        }
+    }
+
+    /// Puts the camera back where it started.
+    #[wasm_bindgen(js_name = resetView)]
+    pub fn reset_view(&mut self) {
+        self.inputs.push(Input::ResetView);
+    }
+}
+
+impl View {
+    /// Applies the pointer input queued since the last frame, in order.
+    pub(super) fn apply_inputs(&mut self) {
         let inputs = std::mem::take(&mut self.inputs);
         for input in &inputs {
-            self.apply(*input, lab);
+            self.apply(*input);
         }
         self.inputs = inputs;
         self.inputs.clear();
     }
 
-    fn apply(&mut self, input: Input, lab: &mut puma_core::lab::Lab) {
+    fn apply(&mut self, input: Input) {
         match input {
             Input::Down { id, x, y, button, shift } => {
                 self.pointers.retain(|p| p.id != id);
@@ -75,7 +114,7 @@ impl View {
                     None
                 };
                 let ray = self.ray(x, y);
-                self.gesture = match handle.and_then(|h| Drag::begin(h, *lab.goal(), &ray)) {
+                self.gesture = match handle.and_then(|h| Drag::begin(h, *self.session.lab().goal(), &ray)) {
                     Some(drag) => Gesture::Drag(drag),
                     None if button == 2 || shift => Gesture::Pan,
                     // A link under the pointer is grabbed with the push spring; empty space orbits.
@@ -84,7 +123,7 @@ impl View {
                             let kin = Kinematics::new(&self.q);
                             let point = kin.base_from_link[link - 1].inverse_apply(&hit);
                             let push = Push { link, point, target: hit };
-                            lab.set_push(Some(push));
+                            let _ = self.session.apply(Command::SetPush(Some(push)));
                             Gesture::Push { link, point, plane_point: hit, plane_normal: -ray.direction }
                         }
                         None => Gesture::Orbit,
@@ -109,7 +148,7 @@ impl View {
                     Gesture::Drag(drag) => {
                         // A goal outside the accepted box is refused; the goal stays where it was.
                         if let Some(goal) = drag.update(&self.ray(x, y))
-                            && lab.set_goal_pose(goal).is_ok()
+                            && self.session.apply(Command::SetGoal(goal)).is_ok()
                         {
                             self.goal = goal;
                         }
@@ -121,7 +160,7 @@ impl View {
                         if along.abs() > 1e-9 {
                             let target = ray.at((plane_point - ray.origin).dot(&plane_normal) / along);
                             if let Ok(push) = Push::new(link as f64, point, target) {
-                                lab.set_push(Some(push));
+                                let _ = self.session.apply(Command::SetPush(Some(push)));
                             }
                         }
                     }
@@ -135,7 +174,7 @@ impl View {
             Input::Up { id } => {
                 self.pointers.retain(|p| p.id != id);
                 if matches!(self.gesture, Gesture::Push { .. }) {
-                    lab.set_push(None);
+                    let _ = self.session.apply(Command::SetPush(None));
                 }
                 self.gesture = Gesture::Idle;
                 self.set_cursor();
