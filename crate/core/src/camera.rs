@@ -6,15 +6,15 @@ use nalgebra::{Matrix4, Point3, Vector4};
 /// A camera orbiting a target point, z up (the base frame's z0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitCamera {
-    /// The point looked at, in the base frame [m].
+    /// The point looked at, in the base frame \[m\].
     pub target: Vec3,
-    /// Azimuth of the eye about z0, from +x0 [rad].
+    /// Azimuth of the eye about z0, from +x0 \[rad\].
     pub yaw: f64,
-    /// Elevation of the eye above the target's horizontal plane [rad], within ±89°.
+    /// Elevation of the eye above the target's horizontal plane \[rad\], within ±89°.
     pub pitch: f64,
-    /// Distance from the target to the eye [m].
+    /// Distance from the target to the eye \[m\].
     pub distance: f64,
-    /// Vertical field of view [rad].
+    /// Vertical field of view \[rad\].
     pub fov_y: f64,
 }
 
@@ -30,7 +30,7 @@ const NEAR: f64 = 0.05;
 const FAR: f64 = 50.0;
 
 impl OrbitCamera {
-    /// The eye position in the base frame [m].
+    /// The eye position in the base frame \[m\].
     pub fn eye(&self) -> Vec3 {
         let (sy, cy) = self.yaw.sin_cos();
         let (sp, cp) = self.pitch.sin_cos();

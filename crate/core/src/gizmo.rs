@@ -30,7 +30,7 @@ pub const PICK: f64 = 0.07;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gizmo {
     pub center: Vec3,
-    /// The gizmo size [m].
+    /// The gizmo size \[m\].
     pub size: f64,
 }
 

@@ -16,7 +16,7 @@ use nalgebra::{Quaternion, UnitQuaternion};
 
 /// The mode a new lab starts in: it holds the home pose still (decoupled joint hold).
 pub const DEFAULT_MODE: Mode = Mode::JHold;
-/// Goal positions are accepted within this box around the base [m] (goals beyond reach are allowed).
+/// Goal positions are accepted within this box around the base \[m\] (goals beyond reach are allowed).
 pub const GOAL_POSITION_RANGE: f64 = 3.0;
 /// Joint goals are accepted within ±2π (goals beyond the joint limits are allowed; the stops hold).
 pub const JOINT_GOAL_RANGE: f64 = core::f64::consts::TAU;
@@ -207,14 +207,14 @@ impl Lab {
         self.trajectory = Some((plan, self.state.time));
     }
 
-    /// Sets the joint-space modes' goal [rad] (within ±2π; beyond the joint limits is allowed).
+    /// Sets the joint-space modes' goal \[rad\] (within ±2π; beyond the joint limits is allowed).
     pub fn set_joint_goal(&mut self, q: Joints) -> Result<(), InputError> {
         check_joint_goal("q", &q)?;
         self.joint_goal = q;
         Ok(())
     }
 
-    /// Sets the operational-space goal: wrist-centre position [m] and, optionally, R06 as a quaternion
+    /// Sets the operational-space goal: wrist-centre position \[m\] and, optionally, R06 as a quaternion
     /// [w, x, y, z] (normalised here; default: keep the current orientation goal).
     pub fn set_goal(&mut self, position: Vec3, orientation: Option<[f64; 4]>) -> Result<(), InputError> {
         let orientation = match orientation {
@@ -364,7 +364,7 @@ impl Lab {
         &self.goal
     }
 
-    /// The joint-space goal [rad].
+    /// The joint-space goal \[rad\].
     pub fn joint_goal(&self) -> &Joints {
         &self.joint_goal
     }

@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
-/// Six joint quantities: angles [rad], rates [rad/s], accelerations [rad/s²] or torques [N·m].
+/// Six joint quantities: angles \[rad\], rates [rad/s], accelerations [rad/s²] or torques [N·m].
 pub type Joints = Vector6<f64>;
 /// A 6×6 geometric Jacobian, rows [v; ω] in the base frame, columns the joints.
 pub type Jacobian = Matrix6<f64>;
@@ -18,7 +18,7 @@ pub type Mat3 = Matrix3<f64>;
 pub struct Transform {
     /// Rotation: the "from" frame's axes as columns, in the "to" frame.
     pub rotation: Mat3,
-    /// The "from" frame's origin in the "to" frame [m].
+    /// The "from" frame's origin in the "to" frame \[m\].
     pub translation: Vec3,
 }
 

@@ -9,7 +9,7 @@ use crate::math::Joints;
 use crate::model::kinematics::Kinematics;
 use std::collections::VecDeque;
 
-/// The plots' time window [s].
+/// The plots' time window \[s\].
 pub const WINDOW: f64 = 10.0;
 /// At most this many samples are kept (a 10 s window at 240 frames/s).
 pub const CAPACITY: usize = 2400;
@@ -17,11 +17,11 @@ pub const CAPACITY: usize = 2400;
 /// One sample of the plotted quantities.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub time: f64,
     /// |τ commanded| / τ limit per joint (the peak over the ticks the sample covers).
     pub torque_ratio: [f64; 6],
-    /// Distance from the wrist centre to the goal [m] and the rotation angle between them [rad]. The goal is
+    /// Distance from the wrist centre to the goal \[m\] and the rotation angle between them \[rad\]. The goal is
     /// the operational-space goal, or the pose of the joint goal in the joint-space modes.
     pub position_error: f64,
     pub orientation_error: f64,

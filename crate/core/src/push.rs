@@ -9,10 +9,10 @@ use crate::lab::check_goal_position;
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 
-/// The spring's damping over its stiffness [s].
+/// The spring's damping over its stiffness \[s\].
 pub const DAMPING_TIME: f64 = 0.1;
 
-/// Grab points are accepted within this distance of their link frame's origin [m].
+/// Grab points are accepted within this distance of their link frame's origin \[m\].
 pub const POINT_RANGE: f64 = 2.0;
 
 /// A spring from `point` on link `link` to `target`.
@@ -20,9 +20,9 @@ pub const POINT_RANGE: f64 = 2.0;
 pub struct Push {
     /// The link grabbed: 1 to 6 (link i moves with joint i).
     pub link: usize,
-    /// The grabbed point in that link's frame [m].
+    /// The grabbed point in that link's frame \[m\].
     pub point: Vec3,
-    /// Where the spring pulls it, in the base frame [m].
+    /// Where the spring pulls it, in the base frame \[m\].
     pub target: Vec3,
 }
 
@@ -53,7 +53,7 @@ impl Push {
         self.velocity_at(kin, &self.point_in_base(kin), qd)
     }
 
-    /// The spring's force on the link at `kin` and `qd` with `stiffness` [N/m], in the base frame [N].
+    /// The spring's force on the link at `kin` and `qd` with `stiffness` [N/m], in the base frame \[N\].
     pub fn force(&self, kin: &Kinematics, qd: &Joints, stiffness: f64) -> Vec3 {
         self.force_at(kin, &self.point_in_base(kin), qd, stiffness)
     }

@@ -10,7 +10,7 @@ use crate::math::{Joints, Mat3, Transform, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{D2, D3};
 
-/// Height of the floor below the base frame's origin (the PUMA 560 pedestal's shoulder height) [m].
+/// Height of the floor below the base frame's origin (the PUMA 560 pedestal's shoulder height) \[m\].
 pub const FLOOR_HEIGHT: f64 = -0.6604;
 
 /// An RGB colour, components in 0..1 (linear).
@@ -28,9 +28,9 @@ pub const FLANGE: Color = [0.55, 0.57, 0.60];
 pub struct Cylinder {
     /// The cylinder's frame in the base frame.
     pub base_from_solid: Transform,
-    /// Radius [m].
+    /// Radius \[m\].
     pub radius: f64,
-    /// Length along the solid's z [m].
+    /// Length along the solid's z \[m\].
     pub length: f64,
     /// Surface colour.
     pub color: Color,
@@ -55,12 +55,12 @@ impl Cylinder {
         Self::between(center - half, center + half, radius, color)
     }
 
-    /// Where the cylinder's axis starts, in the base frame [m].
+    /// Where the cylinder's axis starts, in the base frame \[m\].
     pub fn start(&self) -> Vec3 {
         self.base_from_solid.translation
     }
 
-    /// Where the cylinder's axis ends, in the base frame [m].
+    /// Where the cylinder's axis ends, in the base frame \[m\].
     pub fn end(&self) -> Vec3 {
         self.base_from_solid.apply(&Vec3::new(0.0, 0.0, self.length))
     }
@@ -119,9 +119,9 @@ fn frame_with_z(z: &Vec3) -> Mat3 {
 /// A line segment in the base frame, for grids, frames and overlays.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Line {
-    /// Start point in the base frame [m].
+    /// Start point in the base frame \[m\].
     pub from: Vec3,
-    /// End point in the base frame [m].
+    /// End point in the base frame \[m\].
     pub to: Vec3,
     /// Colour.
     pub color: Color,
@@ -212,7 +212,7 @@ impl ArmSolids {
 /// The colours of a frame's x, y and z axes (red, green, blue).
 pub const AXIS_COLORS: [Color; 3] = [[0.9, 0.2, 0.2], [0.2, 0.8, 0.3], [0.25, 0.45, 1.0]];
 
-/// The three axes of `frame` as lines of `length` [m], coloured x red, y green, z blue.
+/// The three axes of `frame` as lines of `length` \[m\], coloured x red, y green, z blue.
 pub fn frame_axes(frame: &Transform, length: f64) -> [Line; 3] {
     core::array::from_fn(|i| Line {
         from: frame.translation,
@@ -221,7 +221,7 @@ pub fn frame_axes(frame: &Transform, length: f64) -> [Line; 3] {
     })
 }
 
-/// The floor grid: `2n + 1` lines each way at `spacing` [m] on the floor plane, centred under the base.
+/// The floor grid: `2n + 1` lines each way at `spacing` \[m\] on the floor plane, centred under the base.
 pub fn floor_grid(n: i32, spacing: f64) -> impl Iterator<Item = Line> {
     let half = f64::from(n) * spacing;
     let color = [0.05, 0.06, 0.075];

@@ -15,11 +15,11 @@ use nalgebra::Vector6;
 /// again only when |function| > (1 + HYSTERESIS) · bound, so it does not chatter at the boundary.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SingularityBound {
-    /// Head-lock bound [m].
+    /// Head-lock bound \[m\].
     pub head: f64,
-    /// Elbow-lock bound [m].
+    /// Elbow-lock bound \[m\].
     pub elbow: f64,
-    /// Wrist-lock bound on |s5| [1].
+    /// Wrist-lock bound on |s5| \[1\].
     pub wrist: f64,
 }
 
@@ -37,7 +37,7 @@ impl Default for SingularityBound {
 /// Everything the user can set, with the lab's defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {
-    /// Servo (controller and integration) rate [Hz].
+    /// Servo (controller and integration) rate \[Hz\].
     pub servo_rate: f64,
     /// Joint-space proportional gains [1/s²].
     pub kp_joint: Joints,
@@ -96,7 +96,7 @@ impl Default for Settings {
 
 /// Allowed ranges, named once so that validation and error messages agree.
 pub mod range {
-    /// Servo rate [Hz].
+    /// Servo rate \[Hz\].
     pub const SERVO_RATE: (f64, f64) = (250.0, 10_000.0);
     /// Proportional gains [1/s²] (√kp · dt stays below 0.4 at the slowest servo rate).
     pub const KP: (f64, f64) = (0.0, 10_000.0);
@@ -110,7 +110,7 @@ pub mod range {
     pub const W_MAX: (f64, f64) = (0.001, 20.0);
     /// Torque limits [N·m].
     pub const TORQUE_LIMITS: (f64, f64) = (0.01, 10_000.0);
-    /// Head and elbow bounds [m].
+    /// Head and elbow bounds \[m\].
     pub const LINEAR_BOUND: (f64, f64) = (0.001, 0.3);
     /// Wrist bound on |s5|.
     pub const WRIST_BOUND: (f64, f64) = (0.001, 0.9);
@@ -131,7 +131,7 @@ fn check_all<const N: usize>(
 }
 
 impl Settings {
-    /// The servo period [s].
+    /// The servo period \[s\].
     pub fn dt(&self) -> f64 {
         1.0 / self.servo_rate
     }

@@ -12,7 +12,7 @@ use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{DOF, Q_MAX, Q_MIN};
 use nalgebra::{Cholesky, Const, Vector6};
 
-/// The arm's state: joint angles [rad], rates [rad/s] and simulated time [s].
+/// The arm's state: joint angles \[rad\], rates [rad/s] and simulated time \[s\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State {
     pub q: Joints,
@@ -77,7 +77,7 @@ impl Dynamics {
 /// Natural frequency of the joint stops [rad/s]: stiff next to the controller (√400 = 20 rad/s), and
 /// ω·dt = 0.15 at 1 kHz, well inside semi-implicit Euler's stability limit of 2.
 const STOP_FREQUENCY: f64 = 150.0;
-/// How far past a limit the hard clamp allows a joint [rad] (1°): the documented worst case.
+/// How far past a limit the hard clamp allows a joint \[rad\] (1°): the documented worst case.
 pub const STOP_MARGIN: f64 = core::f64::consts::PI / 180.0;
 /// Joint rates above this are taken as divergence [rad/s] (the PUMA's own maximum is about 4 rad/s).
 pub const MAX_RATE: f64 = 100.0;

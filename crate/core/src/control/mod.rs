@@ -11,7 +11,7 @@ use crate::math::Vec3;
 use crate::model::kinematics::Kinematics;
 use nalgebra::UnitQuaternion;
 
-/// A pose of the wrist centre: position [m] and R06 as a unit quaternion, both in the base frame.
+/// A pose of the wrist centre: position \[m\] and R06 as a unit quaternion, both in the base frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
     pub position: Vec3,

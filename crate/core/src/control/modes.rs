@@ -158,7 +158,7 @@ pub fn op_track(current: &Pose, twist: &Vector6<f64>, sample: &Sample, s: &Setti
 pub enum Target<'a> {
     /// No target (float).
     None,
-    /// A joint configuration [rad].
+    /// A joint configuration \[rad\].
     Joints(&'a Joints),
     /// A wrist-centre pose.
     Pose(&'a Pose),

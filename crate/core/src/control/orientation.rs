@@ -3,7 +3,7 @@
 use crate::math::{Mat3, Vec3};
 use nalgebra::{Rotation3, UnitQuaternion};
 
-/// The rotation vector δφ (base frame) [rad] that turns `current` into `goal`: goal = exp([δφ]×) · current.
+/// The rotation vector δφ (base frame) \[rad\] that turns `current` into `goal`: goal = exp(\[δφ\]×) · current.
 ///
 /// Computed from the quaternion q_e = q_goal · q_current⁻¹ with its sign chosen so that w ≥ 0, so the angle
 /// |δφ| = 2 atan2(|v|, w) lies in [0, π]: the short way round, exact for any size of error (no small-angle

@@ -62,7 +62,7 @@ impl Trajectory {
         Self { start_position, end_position, start_orientation, axis, angle, duration }
     }
 
-    /// How long the move takes [s].
+    /// How long the move takes \[s\].
     pub fn duration(&self) -> f64 {
         self.duration
     }

@@ -136,12 +136,12 @@ pub fn mass_matrix_with_rotors(kin: &Kinematics) -> MassMatrix {
     a
 }
 
-/// The total kinetic energy ½ q̇ᵀ A q̇ [J] (without rotors).
+/// The total kinetic energy ½ q̇ᵀ A q̇ \[J\] (without rotors).
 pub fn kinetic_energy(kin: &Kinematics, qd: &Joints) -> f64 {
     0.5 * qd.dot(&(mass_matrix(kin) * qd))
 }
 
-/// The gravitational potential energy Σ m g z_com [J], zero at the base frame's height.
+/// The gravitational potential energy Σ m g z_com \[J\], zero at the base frame's height.
 pub fn potential_energy(kin: &Kinematics) -> f64 {
     (0..DOF).map(|i| MASS[i] * GRAVITY * kin.base_from_link[i].apply(&com_in_link(i)).z).sum()
 }

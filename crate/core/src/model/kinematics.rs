@@ -66,7 +66,7 @@ impl Kinematics {
         Vec3::new(c * u.x + s * u.y, -s * u.x + c * u.y, u.z)
     }
 
-    /// Forward kinematics of every frame at joint angles `q` [rad].
+    /// Forward kinematics of every frame at joint angles `q` \[rad\].
     pub fn new(q: &Joints) -> Self {
         let mut sin_q = [0.0; DOF];
         let mut cos_q = [0.0; DOF];
@@ -102,12 +102,12 @@ impl Kinematics {
         self.base_from_link[i].axis(2)
     }
 
-    /// Frame i's origin in the base frame [m] (0-based i: entry 0 is frame 1).
+    /// Frame i's origin in the base frame \[m\] (0-based i: entry 0 is frame 1).
     pub fn origin_in_base(&self, i: usize) -> Vec3 {
         self.base_from_link[i].translation
     }
 
-    /// The wrist centre, origin of frames 4–6, in the base frame [m]: the lab's control point.
+    /// The wrist centre, origin of frames 4–6, in the base frame \[m\]: the lab's control point.
     pub fn p_wrist_in_base(&self) -> Vec3 {
         self.base_from_link[5].translation
     }

@@ -9,7 +9,7 @@ use crate::math::{Joints, Vec3};
 /// Number of joints.
 pub const DOF: usize = 6;
 
-/// Link twist α_{i−1} of joint i [rad] (AKB 1986, modified DH; model document's kinematics table).
+/// Link twist α_{i−1} of joint i \[rad\] (AKB 1986, modified DH; model document's kinematics table).
 pub const ALPHA: [f64; DOF] = [
     0.0,
     -core::f64::consts::FRAC_PI_2,
@@ -22,25 +22,25 @@ pub const ALPHA: [f64; DOF] = [
 pub const SIN_ALPHA: [f64; DOF] = [0.0, -1.0, 0.0, 1.0, -1.0, 1.0];
 /// cos α_{i−1}, exact.
 pub const COS_ALPHA: [f64; DOF] = [1.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-/// Link length a_{i−1} of joint i [m] (AKB 1986; model document's kinematics table).
+/// Link length a_{i−1} of joint i \[m\] (AKB 1986; model document's kinematics table).
 pub const LINK_A: [f64; DOF] = [0.0, 0.0, A2, A3, 0.0, 0.0];
-/// Link offset d_i of joint i [m] (AKB 1986; model document's kinematics table).
+/// Link offset d_i of joint i \[m\] (AKB 1986; model document's kinematics table).
 pub const LINK_D: [f64; DOF] = [0.0, D2, D3, D4, 0.0, 0.0];
 
-/// Upper-arm length a2 [m] (AKB 1986).
+/// Upper-arm length a2 \[m\] (AKB 1986).
 pub const A2: f64 = 0.4318;
-/// Elbow offset a3 [m]; note the sign (AKB 1986; model document).
+/// Elbow offset a3 \[m\]; note the sign (AKB 1986; model document).
 pub const A3: f64 = -0.0203;
-/// Shoulder offset d2 [m] (AKB 1986).
+/// Shoulder offset d2 \[m\] (AKB 1986).
 pub const D2: f64 = 0.2435;
-/// Shoulder offset d3 [m] (AKB 1986); d2 + d3 = 0.1501.
+/// Shoulder offset d3 \[m\] (AKB 1986); d2 + d3 = 0.1501.
 pub const D3: f64 = -0.0934;
-/// Forearm length d4 [m] (AKB 1986's value; some sources use 0.4318).
+/// Forearm length d4 \[m\] (AKB 1986's value; some sources use 0.4318).
 pub const D4: f64 = 0.4331;
-/// Flange distance from the wrist centre along z6 [m] (a commonly quoted PUMA d6, not an AKB number).
+/// Flange distance from the wrist centre along z6 \[m\] (a commonly quoted PUMA d6, not an AKB number).
 pub const FLANGE_OFFSET: f64 = 0.05625;
 
-/// The straight-elbow angle q3 = atan2(d4, a3) [rad] where d4 c3 − a3 s3 = 0 (model document).
+/// The straight-elbow angle q3 = atan2(d4, a3) \[rad\] where d4 c3 − a3 s3 = 0 (model document).
 pub fn elbow_straight_angle() -> f64 {
     D4.atan2(A3)
 }
@@ -49,9 +49,9 @@ const fn deg(x: f64) -> f64 {
     x * core::f64::consts::PI / 180.0
 }
 
-/// Lower joint limits [rad] (model document: −160, −225, −45, −110, −100, −266 deg).
+/// Lower joint limits \[rad\] (model document: −160, −225, −45, −110, −100, −266 deg).
 pub const Q_MIN: [f64; DOF] = [deg(-160.0), deg(-225.0), deg(-45.0), deg(-110.0), deg(-100.0), deg(-266.0)];
-/// Upper joint limits [rad] (model document: 160, 45, 225, 170, 100, 266 deg).
+/// Upper joint limits \[rad\] (model document: 160, 45, 225, 170, 100, 266 deg).
 pub const Q_MAX: [f64; DOF] = [deg(160.0), deg(45.0), deg(225.0), deg(170.0), deg(100.0), deg(266.0)];
 
 /// Maximum joint torques [N·m] (AKB 1986's maximum-torque table, as quoted by the model document).
@@ -60,9 +60,9 @@ pub const TORQUE_LIMITS: [f64; DOF] = [97.6, 186.4, 89.4, 24.2, 20.1, 21.3];
 /// Gravitational acceleration [m/s²], along −z0 (model document).
 pub const GRAVITY: f64 = 9.81;
 
-/// Link masses [kg] (AKB 1986; link 1's mass is folded into the fixed base).
+/// Link masses \[kg\] (AKB 1986; link 1's mass is folded into the fixed base).
 pub const MASS: [f64; DOF] = [0.0, 17.4, 4.8, 0.82, 0.34, 0.09];
-/// Centres of mass in each link's own frame [m] (AKB 1986).
+/// Centres of mass in each link's own frame \[m\] (AKB 1986).
 pub const COM: [[f64; 3]; DOF] = [
     [0.0, 0.0, 0.0],
     [0.068, 0.006, -0.016],
@@ -97,12 +97,12 @@ pub const ROTOR_INERTIA: [f64; DOF] = {
     out
 };
 
-/// The lower joint limits as a vector [rad].
+/// The lower joint limits as a vector \[rad\].
 pub fn q_min() -> Joints {
     Joints::from(Q_MIN)
 }
 
-/// The upper joint limits as a vector [rad].
+/// The upper joint limits as a vector \[rad\].
 pub fn q_max() -> Joints {
     Joints::from(Q_MAX)
 }
@@ -112,12 +112,12 @@ pub fn torque_limits() -> Joints {
     Joints::from(TORQUE_LIMITS)
 }
 
-/// The COM of link `i` (0-based) in its own frame [m].
+/// The COM of link `i` (0-based) in its own frame \[m\].
 pub fn com_in_link(i: usize) -> Vec3 {
     Vec3::from(COM[i])
 }
 
-/// The ready pose (0, −π/2, π/2, 0, 0, 0): arm nearly vertical, in all three locks at once [rad].
+/// The ready pose (0, −π/2, π/2, 0, 0, 0): arm nearly vertical, in all three locks at once \[rad\].
 pub fn ready_pose() -> Joints {
     Joints::new(0.0, -core::f64::consts::FRAC_PI_2, core::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0)
 }

@@ -10,17 +10,17 @@ use crate::math::{Joints, Vec3};
 /// The three singularity functions at one configuration [m, m, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SingularityFunctions {
-    /// Head lock when zero: a2 c2 + a3 c23 + d4 s23 [m], the wrist centre's distance from the z1 axis
+    /// Head lock when zero: a2 c2 + a3 c23 + d4 s23 \[m\], the wrist centre's distance from the z1 axis
     /// measured in the arm's plane (signed).
     pub head: f64,
-    /// Elbow lock when zero: d4 c3 − a3 s3 [m]; zero at the straight elbow q3 = atan2(d4, a3).
+    /// Elbow lock when zero: d4 c3 − a3 s3 \[m\]; zero at the straight elbow q3 = atan2(d4, a3).
     pub elbow: f64,
-    /// Wrist lock when zero: s5 [1]; zero with the wrist straight (q5 = 0).
+    /// Wrist lock when zero: s5 \[1\]; zero with the wrist straight (q5 = 0).
     pub wrist: f64,
 }
 
 impl SingularityFunctions {
-    /// Evaluates the three functions at `q` [rad].
+    /// Evaluates the three functions at `q` \[rad\].
     pub fn new(q: &Joints) -> Self {
         let (s2, c2) = q[1].sin_cos();
         let (s3, c3) = q[2].sin_cos();

@@ -3,7 +3,7 @@
 use super::puma560::{A2, A3, D2, D3, D4};
 use crate::math::Vec3;
 
-/// Whether some configuration puts the wrist centre at `p` (base frame) [m], joint limits aside.
+/// Whether some configuration puts the wrist centre at `p` (base frame) \[m\], joint limits aside.
 ///
 /// The wrist lies at ρ x1 + (d2 + d3) y1 + h z0 for some q1, where (ρ, h) is reachable by the planar arm
 /// of lengths a2 and |(a3, d4)|: so |p_xy| ≥ d2 + d3 and |a2 − L| ≤ |(ρ, h)| ≤ a2 + L.

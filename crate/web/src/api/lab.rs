@@ -245,8 +245,8 @@ impl JsLab {
         self.lab.set_settings(next).map_err(|e| js_error("setSettings", &e))
     }
 
-    /// Grabs link `link` (1 to 6) at `point` (in that link's frame [m]) with the push spring and pulls it
-    /// towards `target` (base frame [m]): `setPush({ link, point, target })`. `setPush(null)` lets go.
+    /// Grabs link `link` (1 to 6) at `point` (in that link's frame \[m\]) with the push spring and pulls it
+    /// towards `target` (base frame \[m\]): `setPush({ link, point, target })`. `setPush(null)` lets go.
     /// The spring's stiffness is the `pushStiffness` setting.
     #[wasm_bindgen(js_name = setPush)]
     pub fn set_push(&mut self, push: JsValue) -> Result<(), JsError> {
@@ -297,14 +297,14 @@ impl JsLab {
         Ok(())
     }
 
-    /// The joint-space modes' goal [rad].
+    /// The joint-space modes' goal \[rad\].
     #[wasm_bindgen(js_name = setJointGoal)]
     pub fn set_joint_goal(&mut self, q: JsValue) -> Result<(), JsError> {
         let q = read_array::<6>("q", &q).map_err(|e| js_error("setJointGoal", &e))?;
         self.lab.set_joint_goal(Joints::from(q)).map_err(|e| js_error("setJointGoal", &e))
     }
 
-    /// The operational-space goal `{ position, orientation? }`: wrist centre [m], R06 as [w, x, y, z].
+    /// The operational-space goal `{ position, orientation? }`: wrist centre \[m\], R06 as [w, x, y, z].
     #[wasm_bindgen(js_name = setGoal)]
     pub fn set_goal(&mut self, goal: JsValue) -> Result<(), JsError> {
         let fail = |e: InputError| js_error("setGoal", &e);

@@ -9,7 +9,7 @@ use puma_core::model::puma560::ROTOR_INERTIA;
 use puma_core::model::singularity::SingularityFunctions;
 use wasm_bindgen::prelude::*;
 
-/// The PUMA 560 model at joint angles `q` [rad] and rates `qd` [rad/s] (default zeros): positions,
+/// The PUMA 560 model at joint angles `q` \[rad\] and rates `qd` \[rad/s\] (default zeros): positions,
 /// rotation, Jacobians, A, rotor inertia, G, b and the singularity functions (`spec/js-api.md`).
 #[wasm_bindgen(js_name = pumaModel)]
 pub fn puma_model(q: JsValue, qd: JsValue) -> Result<Object, JsError> {
