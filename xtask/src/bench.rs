@@ -80,6 +80,7 @@ pub fn command() -> Result<(), String> {
     run(Command::new("node")
         .arg("tests/bench/frames.mjs")
         .env("PUMA_LAB_XTASK", std::env::current_exe().map_err(|e| e.to_string())?)
+        .env("PUMA_LAB_CHROMIUM", setup::chromium_path())
         .current_dir(&root))?;
 
     println!("\nxtask: integrator energy drift (crate/core/examples/energy.rs)");

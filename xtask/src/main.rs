@@ -1,8 +1,10 @@
 //! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios | help`.
 //!
-//! Everything a fresh machine of this project's kind lacks is installed on first use: the wasm target,
-//! wasm-bindgen-cli of the exact version in Cargo.lock, the npm packages of `tests/` (playwright-core,
-//! pngjs, binaryen's wasm-opt) and Debian's Chromium.
+//! Everything a fresh machine of this project's kind lacks is installed on first use, right before the
+//! first step that needs it: the wasm target, wasm-bindgen-cli of the exact version in Cargo.lock, the npm
+//! packages of `tests/` (playwright-core, pngjs, binaryen's wasm-opt) and Debian's Chromium and Xvfb
+//! (apt-get, only when run as root; otherwise an error names the packages). `PUMA_LAB_CHROMIUM` names
+//! another browser binary.
 
 mod bench;
 mod build;
@@ -20,10 +22,15 @@ usage: cargo xtask <command>
   build                 build the wasm module into web/pkg/ (installs what is missing) and print its size
   serve [--port N]      build, then serve web/ on http://127.0.0.1:N/ (default 8080; 0 picks a free port)
         [--no-build]    serve what web/pkg/ already holds
-  test                  every check: fmt, clippy (native + wasm), native tests, wasm tests in Node,
-                        JS API tests, browser tests; ends with `N passed, M failed`
+  test                  every check: fmt, clippy (native + wasm), cargo doc, native tests, the README's
+                        scenario table, wasm tests in Node, JS API tests, browser tests; ends with
+                        `N passed, M failed`
   bench                 time the servo tick natively (criterion) and in wasm (Node); energy drift
   scenarios             run every preset with handling on and off; write the table into README.md
+            [--check]   compare README.md's table with a fresh run instead; fail with the differences
+
+environment: PUMA_LAB_CHROMIUM=PATH  the browser for the browser tests and the frame bench
+             (default /usr/bin/chromium, installed with apt-get as root when missing)
   help                  this text";
 
 /// The workspace root (the folder above `xtask/`).
@@ -38,7 +45,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::command(&args[1..]),
         Some("test") => test::command(),
         Some("bench") => bench::command(),
-        Some("scenarios") => scenarios::command(),
+        Some("scenarios") => scenarios::command(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())

@@ -97,20 +97,53 @@ pub fn wasm_opt() -> Result<PathBuf, String> {
     if path.exists() { Ok(path) } else { Err(format!("{} is missing after npm ci", path.display())) }
 }
 
-/// The browser the end-to-end tests drive.
+/// The browser the end-to-end tests drive when `PUMA_LAB_CHROMIUM` is not set: Debian's Chromium.
 pub const CHROMIUM: &str = "/usr/bin/chromium";
 
-/// Debian's Chromium (and Xvfb, for the WebGPU run), installed with apt-get when missing.
+/// The browser the browser tests and the frame benchmark drive: `$PUMA_LAB_CHROMIUM` if set (any
+/// Chromium build, e.g. one of another distribution), else [`CHROMIUM`].
+pub fn chromium_path() -> PathBuf {
+    std::env::var_os("PUMA_LAB_CHROMIUM")
+        .filter(|p| !p.is_empty())
+        .map_or_else(|| CHROMIUM.into(), PathBuf::from)
+}
+
+/// Whether this process runs as root (uid 0), read from /proc so that no libc binding is needed.
+fn is_root() -> bool {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|line| line.strip_prefix("Uid:"))
+        .and_then(|ids| ids.split_whitespace().next())
+        .is_some_and(|uid| uid == "0")
+}
+
+/// The browser, and Xvfb for the WebGPU run. A browser named by `PUMA_LAB_CHROMIUM` must exist; Debian's
+/// `chromium` and `xvfb` are installed with apt-get when missing, but only as root: otherwise the error
+/// names the packages to install.
 pub fn chromium() -> Result<(), String> {
-    let missing: Vec<&str> = [("chromium", CHROMIUM), ("xvfb", "/usr/bin/xvfb-run")]
+    let browser = chromium_path();
+    let overridden = std::env::var_os("PUMA_LAB_CHROMIUM").is_some_and(|p| !p.is_empty());
+    if overridden && !browser.exists() {
+        return Err(format!("PUMA_LAB_CHROMIUM names {}, which does not exist", browser.display()));
+    }
+    let missing: Vec<&str> = [("chromium", browser.as_path()), ("xvfb", Path::new("/usr/bin/xvfb-run"))]
         .into_iter()
-        .filter(|(_, path)| !Path::new(path).exists())
+        .filter(|(_, path)| !path.exists())
         .map(|(package, _)| package)
         .collect();
     if missing.is_empty() {
         return Ok(());
     }
-    println!("xtask: installing {} with apt-get", missing.join(" and "));
+    let packages = missing.join(" ");
+    if !is_root() {
+        return Err(format!(
+            "the browser tests need {packages}, which are missing, and xtask installs them with apt-get only \
+             when run as root. Install them (Debian/Ubuntu: `sudo apt-get install -y {packages}`), or point \
+             PUMA_LAB_CHROMIUM at a Chromium you have"
+        ));
+    }
+    println!("xtask: installing {packages} with apt-get");
     let apt = |args: &[&str]| {
         let mut cmd = Command::new("apt-get");
         cmd.args(args).env("DEBIAN_FRONTEND", "noninteractive");

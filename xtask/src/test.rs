@@ -97,28 +97,62 @@ fn node_tests(folder: &str) -> Command {
     cmd
 }
 
-/// Installs what is missing, then runs every check in order.
-pub fn command() -> Result<(), String> {
-    let started = Instant::now();
-    setup::wasm_target()?;
-    setup::wasm_bindgen_cli()?;
-    setup::npm_packages()?;
-    setup::chromium()?;
-    let xtask = std::env::current_exe().map_err(|e| e.to_string())?;
+/// What a step needs installed; each is installed right before the first step that needs it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Need {
+    /// The wasm32-unknown-unknown target.
+    WasmTarget,
+    /// wasm-bindgen-cli (wasm-bindgen and its test runner).
+    WasmBindgen,
+    /// The npm packages of tests/.
+    Npm,
+    /// The browser (and Xvfb).
+    Browser,
+}
+
+impl Need {
+    fn install(self) -> Result<(), String> {
+        match self {
+            Need::WasmTarget => setup::wasm_target(),
+            Need::WasmBindgen => setup::wasm_bindgen_cli(),
+            Need::Npm => setup::npm_packages(),
+            Need::Browser => setup::chromium(),
+        }
+    }
+}
+
+/// One check: its name, how its output is counted, what it needs installed, and the command.
+struct Step {
+    name: &'static str,
+    counts: Counts,
+    needs: &'static [Need],
+    cmd: Command,
+}
+
+/// Every check in order: the cheap ones first, then those that need the wasm tools, npm and a browser.
+fn steps(xtask: &std::path::Path) -> Vec<Step> {
     let wasm = "wasm32-unknown-unknown";
-    let mut total = Tally::default();
+    let mut doc = cargo(&["doc", "--workspace", "--no-deps"]);
+    doc.env("RUSTDOCFLAGS", "-D warnings");
+    let mut scenarios = Command::new(xtask);
+    scenarios.args(["scenarios", "--check"]);
+    let mut build = Command::new(xtask);
+    build.arg("build");
     let mut e2e = node_tests("tests/e2e/");
-    e2e.env("PUMA_LAB_XTASK", &xtask).env("PUMA_LAB_CHROMIUM", setup::CHROMIUM);
-    let mut steps: Vec<(&str, Counts, Command)> = vec![
-        ("cargo fmt --check", Counts::Check, cargo(&["fmt", "--all", "--check"])),
-        (
+    e2e.env("PUMA_LAB_XTASK", xtask).env("PUMA_LAB_CHROMIUM", setup::chromium_path());
+    let step = |name, counts, needs, cmd| Step { name, counts, needs, cmd };
+    vec![
+        step("cargo fmt --check", Counts::Check, &[], cargo(&["fmt", "--all", "--check"])),
+        step(
             "clippy (native)",
             Counts::Check,
+            &[],
             cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
         ),
-        (
+        step(
             "clippy (wasm32)",
             Counts::Check,
+            &[Need::WasmTarget],
             cargo(&[
                 "clippy",
                 "-p",
@@ -133,24 +167,65 @@ pub fn command() -> Result<(), String> {
                 "warnings",
             ]),
         ),
-        ("native tests (cargo test)", Counts::Cargo, cargo(&["test", "--workspace"])),
-        (
+        step("cargo doc (warnings denied)", Counts::Check, &[], doc),
+        step("native tests (cargo test)", Counts::Cargo, &[], cargo(&["test", "--workspace"])),
+        step(
+            "README's scenario table is current (cargo xtask scenarios --check)",
+            Counts::Check,
+            &[],
+            scenarios,
+        ),
+        step(
             "wasm tests in Node (cargo test --target wasm32-unknown-unknown)",
             Counts::Cargo,
+            &[Need::WasmTarget, Need::WasmBindgen],
             cargo(&["test", "-p", "puma-core", "--target", wasm, "--lib", "--tests"]),
         ),
-        ("build web/pkg (cargo xtask build)", Counts::Check, {
-            let mut cmd = Command::new(&xtask);
-            cmd.arg("build");
-            cmd
-        }),
-        ("JS API tests (node --test tests/api/)", Counts::Node, node_tests("tests/api/")),
-        ("browser tests (node --test tests/e2e/, headless Chromium)", Counts::Node, e2e),
-    ];
+        step(
+            "build web/pkg (cargo xtask build)",
+            Counts::Check,
+            &[Need::WasmTarget, Need::WasmBindgen, Need::Npm],
+            build,
+        ),
+        step("JS API tests (node --test tests/api/)", Counts::Node, &[Need::Npm], node_tests("tests/api/")),
+        step(
+            "browser tests (node --test tests/e2e/, headless Chromium)",
+            Counts::Node,
+            &[Need::Npm, Need::Browser],
+            e2e,
+        ),
+    ]
+}
+
+/// Runs every check in order, installing what each needs right before it, and stops at the first failure.
+pub fn command() -> Result<(), String> {
+    let started = Instant::now();
+    let xtask = std::env::current_exe().map_err(|e| e.to_string())?;
+    let mut total = Tally::default();
+    let mut installed: Vec<Need> = Vec::new();
     let mut failed_step = None;
-    for (name, kind, cmd) in &mut steps {
-        if !step(name, *kind, cmd, &mut total) {
-            failed_step = Some(*name);
+    for mut s in steps(&xtask) {
+        let mut setup_error = None;
+        for &need in s.needs {
+            if installed.contains(&need) {
+                continue;
+            }
+            match need.install() {
+                Ok(()) => installed.push(need),
+                Err(error) => {
+                    setup_error = Some(error);
+                    break;
+                }
+            }
+        }
+        if let Some(error) = setup_error {
+            println!("\n==> {}\nxtask: cannot prepare it: {error}", s.name);
+            total.failed += 1;
+            failed_step = Some(s.name);
+            break;
+        }
+        if !step(s.name, s.counts, &mut s.cmd, &mut total) {
+            failed_step = Some(s.name);
             break;
         }
     }
