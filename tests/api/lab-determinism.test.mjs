@@ -24,7 +24,7 @@ function wasmRun(mode) {
 }
 
 test('native and wasm trajectories agree to 1e-9 over 5 s', { timeout: 600_000 }, () => {
-  const out = execFileSync('cargo', ['run', '--quiet', '--package', 'puma-lab', '--example', 'trajectory'],
+  const out = execFileSync('cargo', ['run', '--quiet', '--package', 'puma-core', '--example', 'trajectory'],
     { cwd: root, encoding: 'utf8', maxBuffer: 1 << 24 });
   const native = JSON.parse(out);
   for (const mode of ['goto', 'track', 'jgoto']) {
