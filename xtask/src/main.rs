@@ -1,4 +1,5 @@
-//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios | help`.
+//! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios [--check]
+//! | links | help`.
 //!
 //! Everything a fresh machine of this project's kind lacks is installed on first use, right before the
 //! first step that needs it: the wasm target, wasm-bindgen-cli of the exact version in Cargo.lock, the npm
@@ -8,6 +9,7 @@
 
 mod bench;
 mod build;
+mod links;
 mod scenarios;
 mod serve;
 mod setup;
@@ -31,6 +33,8 @@ usage: cargo xtask <command>
 
 environment: PUMA_LAB_CHROMIUM=PATH  the browser for the browser tests and the frame bench
              (default /usr/bin/chromium, installed with apt-get as root when missing)
+  links                 check that every link of README.md and docs/*.md resolves inside the repository
+                        (also a native test)
   help                  this text";
 
 /// The workspace root (the folder above `xtask/`).
@@ -45,6 +49,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::command(&args[1..]),
         Some("test") => test::command(),
         Some("bench") => bench::command(),
+        Some("links") => links::command(),
         Some("scenarios") => scenarios::command(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
