@@ -39,10 +39,16 @@ export function startServer() {
 const FLAGS = ['--no-sandbox', '--no-first-run', '--disable-background-networking', '--disable-component-update',
   '--disable-sync', '--disable-quic'];
 
-/** Launches Debian's Chromium (headless unless told otherwise). */
+/** The browser binary: `PUMA_LAB_CHROMIUM` if set (`cargo xtask test` passes its own choice on), else Debian's. */
+export const browserPath = process.env.PUMA_LAB_CHROMIUM || '/usr/bin/chromium';
+
+/** Launches the browser of `browserPath` (headless unless told otherwise). */
 export function launch({ headless = true, extraArgs = [], env } = {}) {
+  if (!fs.existsSync(browserPath)) {
+    throw new Error(`no browser at ${browserPath}: install Chromium (Debian: apt-get install -y chromium) or set PUMA_LAB_CHROMIUM to one`);
+  }
   return chromium.launch({
-    executablePath: process.env.PUMA_LAB_CHROMIUM || '/usr/bin/chromium',
+    executablePath: browserPath,
     headless,
     args: [...FLAGS, ...extraArgs],
     ...(env ? { env } : {}),
