@@ -1,5 +1,5 @@
 //! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios [--check]
-//! | links | help`.
+//! | links | doc-units | help`.
 //!
 //! Everything a fresh machine of this project's kind lacks is installed on first use, right before the
 //! first step that needs it: the wasm target, wasm-bindgen-cli of the exact version in Cargo.lock, the npm
@@ -9,6 +9,7 @@
 
 mod bench;
 mod build;
+mod doc_units;
 mod links;
 mod scenarios;
 mod serve;
@@ -33,6 +34,8 @@ usage: cargo xtask <command>
 
 environment: PUMA_LAB_CHROMIUM=PATH  the browser for the browser tests and the frame bench
              (default /usr/bin/chromium, installed with apt-get as root when missing)
+  doc-units             escape the unit brackets ([m], [rad], ...) of doc comments that rustdoc reads as
+                        broken intra-doc links, until `cargo doc` passes with warnings denied
   links                 check that every link of README.md and docs/*.md resolves inside the repository
                         (also a native test)
   help                  this text";
@@ -50,6 +53,7 @@ fn main() -> ExitCode {
         Some("test") => test::command(),
         Some("bench") => bench::command(),
         Some("links") => links::command(),
+        Some("doc-units") => doc_units::command(),
         Some("scenarios") => scenarios::command(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
