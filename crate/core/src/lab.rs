@@ -170,14 +170,14 @@ impl Lab {
         self.trajectory = Some((plan, self.state.time));
     }
 
-    /// Sets the joint-space modes' goal [rad] (within ±2π; beyond the joint limits is allowed).
+    /// Sets the joint-space modes' goal \[rad\] (within ±2π; beyond the joint limits is allowed).
     pub fn set_joint_goal(&mut self, q: Joints) -> Result<(), InputError> {
         check_joint_goal("q", &q)?;
         self.joint_goal = q;
         Ok(())
     }
 
-    /// Sets the operational-space goal: wrist-centre position [m] and, optionally, R06 as a quaternion
+    /// Sets the operational-space goal: wrist-centre position \[m\] and, optionally, R06 as a quaternion
     /// [w, x, y, z] (normalised here; default: keep the current orientation goal).
     pub fn set_goal(&mut self, position: Vec3, orientation: Option<[f64; 4]>) -> Result<(), InputError> {
         let orientation = match orientation {
@@ -337,7 +337,7 @@ impl Lab {
         &self.goal
     }
 
-    /// The joint-space goal [rad].
+    /// The joint-space goal \[rad\].
     pub fn joint_goal(&self) -> &Joints {
         &self.joint_goal
     }

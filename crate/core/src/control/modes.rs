@@ -99,7 +99,7 @@ impl Mode {
 pub enum Target<'a> {
     /// No target (float).
     None,
-    /// A joint configuration [rad].
+    /// A joint configuration \[rad\].
     Joints(&'a Joints),
     /// A wrist-centre pose.
     Pose(&'a Pose),
