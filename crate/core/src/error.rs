@@ -103,7 +103,7 @@ pub fn check_range(
     }
 }
 
-/// Goal positions are accepted within this box around the base [m] (goals beyond reach are allowed).
+/// Goal positions are accepted within this box around the base \[m\] (goals beyond reach are allowed).
 pub const GOAL_POSITION_RANGE: f64 = 3.0;
 /// Joint goals are accepted within ±2π (goals beyond the joint limits are allowed; the stops hold).
 pub const JOINT_GOAL_RANGE: f64 = core::f64::consts::TAU;

@@ -21,14 +21,14 @@ use crate::settings::Settings;
 use crate::share::Shared;
 use std::collections::VecDeque;
 
-/// The most real time one frame may simulate [s], so that a tab hidden for minutes does not run thousands
+/// The most real time one frame may simulate \[s\], so that a tab hidden for minutes does not run thousands
 /// of ticks when it returns.
 pub const MAX_FRAME_TIME: f64 = 0.1;
 /// The simulation speeds allowed (simulated seconds per real second).
 pub const SPEED_RANGE: (f64, f64) = (0.1, 4.0);
 /// Wrist-centre positions kept for the trail.
 pub const TRAIL_LENGTH: usize = 600;
-/// The trail records a point when the wrist has moved this far [m].
+/// The trail records a point when the wrist has moved this far \[m\].
 pub const TRAIL_STEP: f64 = 0.002;
 
 /// What the page (its panel, keys, pointer and link) asks of the session.
@@ -37,7 +37,7 @@ pub enum Command {
     SetMode(Mode),
     /// The whole settings (the panel changes one field of what it read and sends them all).
     SetSettings(Box<Settings>),
-    /// The joint-space modes' goal [rad].
+    /// The joint-space modes' goal \[rad\].
     SetJointGoal(Joints),
     /// The operational-space goal (base frame).
     SetGoal(Pose),

@@ -20,18 +20,18 @@ use super::puma560::{A2, A3, D2, D3, D4, Q_MAX, Q_MIN};
 use crate::math::{Joints, Mat3, Vec3};
 use core::f64::consts::{PI, TAU};
 
-/// The shoulder offset d2 + d3 [m], along y1: the wrist centre's constant distance from the arm's plane.
+/// The shoulder offset d2 + d3 \[m\], along y1: the wrist centre's constant distance from the arm's plane.
 pub const SHOULDER_OFFSET: f64 = D2 + D3;
 
-/// How far outside a joint range an angle may fall and still count as inside (then clamped) [rad]:
+/// How far outside a joint range an angle may fall and still count as inside (then clamped) \[rad\]:
 /// absorbs the rounding of a configuration that sits on a limit.
 pub const LIMIT_TOLERANCE: f64 = 1e-12;
 
-/// Relative slack on the reach tests (|sin| ≤ 1 for the elbow, r ≥ d2 + d3 for the waist) [1]: a pose
+/// Relative slack on the reach tests (|sin| ≤ 1 for the elbow, r ≥ d2 + d3 for the waist) \[1\]: a pose
 /// computed from a straight elbow or a head lock rounds to just past the boundary.
 pub const REACH_TOLERANCE: f64 = 1e-12;
 
-/// s5 below which the wrist counts as singular [1]: only q4 + q6 is then determined. Below it the
+/// s5 below which the wrist counts as singular \[1\]: only q4 + q6 is then determined. Below it the
 /// orientation error of keeping an arbitrary q4 is at most about 2 s5, far under the 1e-10 tests.
 pub const WRIST_SINGULAR_TOLERANCE: f64 = 1e-12;
 
@@ -86,14 +86,14 @@ impl<T: Copy + Default, const N: usize> Solutions<T, N> {
     }
 }
 
-/// Arm solutions (q1, q2, q3) [rad].
+/// Arm solutions (q1, q2, q3) \[rad\].
 pub type ArmSolutions = Solutions<[f64; 3], MAX_ARM_SOLUTIONS>;
-/// Wrist solutions (q4, q5, q6) [rad].
+/// Wrist solutions (q4, q5, q6) \[rad\].
 pub type WristSolutions = Solutions<[f64; 3], MAX_WRIST_SOLUTIONS>;
-/// Full solutions q [rad].
+/// Full solutions q \[rad\].
 pub type JointSolutions = Solutions<Joints, MAX_SOLUTIONS>;
 
-/// `angle` moved by a multiple of 2π into joint `i`'s range [rad], or `None` when no turn fits.
+/// `angle` moved by a multiple of 2π into joint `i`'s range \[rad\], or `None` when no turn fits.
 ///
 /// An angle within `LIMIT_TOLERANCE` outside the range is clamped onto the limit.
 pub fn into_joint_range(i: usize, angle: f64) -> Option<f64> {
@@ -109,7 +109,7 @@ pub fn into_joint_range(i: usize, angle: f64) -> Option<f64> {
     }
 }
 
-/// The two elbow angles q3 [rad] that put the wrist centre at distance `distance` [m] from the base
+/// The two elbow angles q3 \[rad\] that put the wrist centre at distance `distance` \[m\] from the base
 /// origin (frame 0's origin, on the waist axis at shoulder height), each in its joint range or `None`.
 ///
 /// |p|² = a2² + a3² + d4² + (d2 + d3)² + 2 a2 (a3 c3 + d4 s3), and a3 c3 + d4 s3 = L sin(q3 + φ) with
@@ -130,7 +130,7 @@ pub fn elbow_angles(distance: f64) -> [Option<f64>; 2] {
     [into_joint_range(2, bend - phi), into_joint_range(2, PI - bend - phi)]
 }
 
-/// The two waist angles q1 [rad] that put the wrist centre's horizontal position at (`x`, `y`) [m, base
+/// The two waist angles q1 \[rad\] that put the wrist centre's horizontal position at (`x`, `y`) [m, base
 /// frame], each in its joint range or `None`.
 ///
 /// The wrist centre lies d2 + d3 along y1 from the arm's plane, so it can never come closer than d2 + d3
@@ -166,8 +166,8 @@ fn waist_angle(x: f64, y: f64, x1: f64) -> Option<f64> {
     into_joint_range(0, y.atan2(x) - SHOULDER_OFFSET.atan2(x1))
 }
 
-/// The shoulder angle q2 [rad] (in its joint range, or `None`) that puts the wrist centre at (`x1`, `z1`)
-/// [m] in frame 1 with the elbow at `q3` [rad].
+/// The shoulder angle q2 \[rad\] (in its joint range, or `None`) that puts the wrist centre at (`x1`, `z1`)
+/// \[m\] in frame 1 with the elbow at `q3` \[rad\].
 ///
 /// (x1, z1) = [[c2, s2], [−s2, c2]] (u, w) with u = a2 + a3 c3 + d4 s3 and w = d4 c3 − a3 s3 (the
 /// elbow-lock function), so q2 = atan2(x1 w − z1 u, x1 u + z1 w).
@@ -178,7 +178,7 @@ pub fn shoulder_angle(x1: f64, z1: f64, q3: f64) -> Option<f64> {
     into_joint_range(1, (x1 * w - z1 * u).atan2(x1 * u + z1 * w))
 }
 
-/// Every arm configuration (q1, q2, q3) [rad] within the limits that puts the wrist centre at
+/// Every arm configuration (q1, q2, q3) \[rad\] within the limits that puts the wrist centre at
 /// `p_wrist_in_base` [m, base frame].
 ///
 /// Up to four: front / behind the shoulder (`waist_angles`) × the two elbow bends (`elbow_angles`), in
@@ -204,15 +204,15 @@ pub fn arm_solutions(p_wrist_in_base: &Vec3) -> ArmSolutions {
     out
 }
 
-/// The wrist angles (q4, q5, q6) [rad] within the limits that give link 6 the orientation
+/// The wrist angles (q4, q5, q6) \[rad\] within the limits that give link 6 the orientation
 /// `base_from_wrist` (R06) with the arm at `q_arm` = (q1, q2, q3).
 ///
-/// R36 = R03ᵀ R06 = Rx(π/2) Rz(q4) Rx(−π/2) Rz(q5) Rx(π/2) Rz(q6), whose entries give c5 = −R36[1,2],
-/// s5 c4 = R36[0,2], s5 s4 = R36[2,2], s5 c6 = R36[1,0], s5 s6 = −R36[1,1]. The first branch has
-/// q5 = atan2(√(R36[0,2]² + R36[2,2]²), −R36[1,2]) ≥ 0, q4 = atan2(R36[2,2], R36[0,2]),
-/// q6 = atan2(−R36[1,1], R36[1,0]); the second (−q5, q4 + π, q6 + π); each with q6 and q6 + 2π where both
+/// R36 = R03ᵀ R06 = Rx(π/2) Rz(q4) Rx(−π/2) Rz(q5) Rx(π/2) Rz(q6), whose entries give c5 = −R36\[1,2\],
+/// s5 c4 = R36\[0,2\], s5 s4 = R36\[2,2\], s5 c6 = R36\[1,0\], s5 s6 = −R36\[1,1\]. The first branch has
+/// q5 = atan2(√(R36\[0,2\]² + R36\[2,2\]²), −R36\[1,2\]) ≥ 0, q4 = atan2(R36\[2,2\], R36\[0,2\]),
+/// q6 = atan2(−R36\[1,1\], R36\[1,0\]); the second (−q5, q4 + π, q6 + π); each with q6 and q6 + 2π where both
 /// fit its ±266°. At the wrist lock (s5 < `WRIST_SINGULAR_TOLERANCE`, c5 > 0) only q4 + q6 =
-/// atan2(−R36[0,1], R36[0,0]) is determined: q4 is then `q4_at_singularity` (e.g. the current q4, brought
+/// atan2(−R36\[0,1\], R36\[0,0\]) is determined: q4 is then `q4_at_singularity` (e.g. the current q4, brought
 /// into its range or clamped onto it; none when it is not finite) and q6 the rest, one branch.
 pub fn wrist_solutions(q_arm: &[f64; 3], base_from_wrist: &Mat3, q4_at_singularity: f64) -> WristSolutions {
     let mut out = WristSolutions::default();
@@ -251,7 +251,7 @@ fn push_wrist(out: &mut WristSolutions, q4: f64, q5: f64, q6: f64) {
     }
 }
 
-/// Every configuration q [rad] within the limits that puts the wrist centre at `p_wrist_in_base` [m] with
+/// Every configuration q \[rad\] within the limits that puts the wrist centre at `p_wrist_in_base` \[m\] with
 /// link 6 at orientation `base_from_wrist` (R06), both in the base frame.
 ///
 /// Every arm solution (`arm_solutions`) with every wrist solution (`wrist_solutions`, which keeps
@@ -266,10 +266,10 @@ pub fn solutions(p_wrist_in_base: &Vec3, base_from_wrist: &Mat3, q4_at_singulari
     out
 }
 
-/// Of all solutions within the limits for the goal pose (wrist centre `p_goal` [m], orientation `r_goal`
-/// = R06, base frame), the one nearest `q_current` [rad]; `None` when the goal is unreachable.
+/// Of all solutions within the limits for the goal pose (wrist centre `p_goal` \[m\], orientation `r_goal`
+/// = R06, base frame), the one nearest `q_current` \[rad\]; `None` when the goal is unreachable.
 ///
-/// Nearest in the Euclidean joint-space metric Σ (q_i − q_current,i)² [rad²] (the first of equals in
+/// Nearest in the Euclidean joint-space metric Σ (q_i − q_current,i)² \[rad²\] (the first of equals in
 /// branch order). At a wrist lock the current q4 is kept and q6 takes the rest of q4 + q6.
 pub fn nearest(q_current: &Joints, p_goal: &Vec3, r_goal: &Mat3) -> Option<Joints> {
     let mut best: Option<(f64, Joints)> = None;
@@ -283,9 +283,9 @@ pub fn nearest(q_current: &Joints, p_goal: &Vec3, r_goal: &Mat3) -> Option<Joint
 }
 
 /// Of all arm solutions (q1, q2, q3) within the limits for the wrist centre at `p_goal` [m, base frame],
-/// the one nearest q_current's first three joints [rad]; `None` when the point is unreachable.
+/// the one nearest q_current's first three joints \[rad\]; `None` when the point is unreachable.
 ///
-/// Nearest in the Euclidean metric Σ_{i ≤ 3} (q_i − q_current,i)² [rad²] (the first of equals).
+/// Nearest in the Euclidean metric Σ_{i ≤ 3} (q_i − q_current,i)² \[rad²\] (the first of equals).
 pub fn nearest_position(q_current: &Joints, p_goal: &Vec3) -> Option<[f64; 3]> {
     let mut best: Option<(f64, [f64; 3])> = None;
     for arm in arm_solutions(p_goal).iter() {

@@ -22,7 +22,7 @@ pub struct Dynamics {
 }
 
 impl Dynamics {
-    /// Computes the model at joint angles `q` [rad] and rates `dq` [rad/s]; `rotors` adds G²·Jm to A.
+    /// Computes the model at joint angles `q` \[rad\] and rates `dq` [rad/s]; `rotors` adds G²·Jm to A.
     pub fn new(q: &Joints, dq: &Joints, rotors: bool) -> Self {
         let kin = Kinematics::new(q);
         let a = if rotors { mass_matrix_with_rotors(&kin) } else { mass_matrix(&kin) };
