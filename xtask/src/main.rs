@@ -31,14 +31,14 @@ usage: cargo xtask <command>
   bench                 time the servo tick natively (criterion) and in wasm (Node); energy drift
   scenarios             run every preset with handling on and off; write the table into README.md
             [--check]   compare README.md's table with a fresh run instead; fail with the differences
-
-environment: PUMA_LAB_CHROMIUM=PATH  the browser for the browser tests and the frame bench
-             (default /usr/bin/chromium, installed with apt-get as root when missing)
   doc-units             escape the unit brackets ([m], [rad], ...) of doc comments that rustdoc reads as
                         broken intra-doc links, until `cargo doc` passes with warnings denied
   links                 check that every link of README.md and docs/*.md resolves inside the repository
                         (also a native test)
-  help                  this text";
+  help                  this text
+
+environment: PUMA_LAB_CHROMIUM=PATH  the browser for the browser tests and the frame bench
+             (default /usr/bin/chromium, installed with apt-get as root when missing)";
 
 /// The workspace root (the folder above `xtask/`).
 pub fn root() -> PathBuf {
