@@ -87,6 +87,15 @@ pub fn presets() -> Vec<Preset> {
             goal: goal_from(&elbow, 0.0, 0.15, Vec3::zeros(), 0.0),
         },
         Preset {
+            name: "head-lock-inward",
+            description: "Wrist centre 4 cm off the head-lock cylinder; goal on the waist axis, inside the cylinder the wrist can never enter: the arm must come to rest on it",
+            q0: head,
+            goal: {
+                let start = Pose::of(&Kinematics::new(&head));
+                Pose { position: Vec3::new(0.0, 0.0, start.position.z), ..start }
+            },
+        },
+        Preset {
             name: "wrist-lock",
             description: "Wrist 3° from straight; goal turned 45° about x4, the singular axis",
             q0: wrist,

@@ -199,8 +199,9 @@ fn every_preset_reaches_its_goal_within_the_torque_limits() {
         assert!(s.torque_ratio_peak <= 1.0, "{name}: torque ratio peak {:.3} > 1", s.torque_ratio_peak);
         let ep = (s.goal.position - s.pose.position).norm();
         let er = orientation_error(&s.goal.orientation, &s.pose.orientation).norm().to_degrees();
-        if name == "elbow-lock-beyond-reach" {
-            // Beyond reach: the arm straightens and stays there, at rest, without chatter.
+        if name == "elbow-lock-beyond-reach" || name == "head-lock-inward" {
+            // Beyond reach (past the straight elbow, or inside the head-lock cylinder): the arm comes to
+            // rest at the nearest point and stays there, without chatter.
             assert!(s.dq.abs().max() < 1e-3, "{name}: still moving at {:.2e} rad/s", s.dq.abs().max());
             assert!(
                 late_step < 0.01,
@@ -389,4 +390,32 @@ fn the_reported_weights_are_what_the_law_applies() {
     assert_eq!((switching.head, switching.elbow, switching.wrist), (0.0, 0.0, 1.0), "switching: the flags");
     let off = weights(Settings { singularity_handling: false, ..Settings::default() });
     assert_eq!((off.head, off.elbow, off.wrist), (0.0, 0.0, 0.0), "handling off applies none");
+}
+
+#[dual_test]
+fn a_goal_inside_the_head_cylinder_brings_the_arm_to_rest_on_it() {
+    // The wrist centre can never come closer than d2 + d3 to the waist axis: a goal on the axis is
+    // unreachable, and the arm must settle at the nearest point (on the cylinder), not oscillate.
+    let mut lab = Lab::new(Settings::default()).unwrap();
+    lab.load_preset("head-lock-inward").unwrap();
+    lab.step(6000).unwrap();
+    let settled = lab.state();
+    let mut largest_motion: f64 = 0.0;
+    for _ in 0..20 {
+        lab.step(100).unwrap();
+        largest_motion = largest_motion.max((lab.state().pose.position - settled.pose.position).norm());
+    }
+    let s = lab.state();
+    let offset = puma_core::model::inverse_kinematics::SHOULDER_OFFSET;
+    let radius = s.pose.position.xy().norm();
+    assert!(!s.diverged, "{}", s.message);
+    assert!(
+        radius < offset + 0.01,
+        "at rest {:.1} mm from the axis (cylinder {:.1} mm)",
+        radius * 1e3,
+        offset * 1e3
+    );
+    assert!(largest_motion < 0.001, "still moving {:.2} mm over the last 2 s", largest_motion * 1e3);
+    assert!(s.dq.amax() < 0.01, "joint rates {:?} at rest", s.dq);
+    assert!(s.torque_ratio_peak <= 1.0, "peak torque ratio {:.2}", s.torque_ratio_peak);
 }

@@ -126,20 +126,29 @@ fn goal_of(kin: &Kinematics, dx: &Vector6<f64>) -> (Vec3, Mat3) {
     (p, turn.matrix() * kin.base_from_wrist_rotation())
 }
 
-/// The nearest point to `p` [m] that the wrist centre can reach (joint limits aside), a little inside the
-/// boundary: the distance from the shoulder within the elbow's range, and the horizontal distance from the
-/// waist axis at least d2 + d3 (the head-lock cylinder, which the wrist can never enter).
-fn into_workspace(p: &Vec3, wrist: &Vec3) -> Vec3 {
+/// The nearest point to `p` \[m\] that the wrist centre can reach (joint limits aside), a little inside the
+/// boundary: the horizontal distance from the waist axis at least d2 + d3 (the head-lock cylinder, which
+/// the wrist can never enter), and the distance from the shoulder within the elbow's range.
+///
+/// A goal inside the cylinder is pulled out along its own horizontal direction. One on the axis itself is
+/// as near to every point of the cylinder; it takes the point on the cylinder at the current waist angle
+/// q1, so that the target does not turn with the arm.
+fn into_workspace(p: &Vec3, kin: &Kinematics) -> Vec3 {
     let forearm = A3.hypot(D4);
     let (inner, outer) = ((A2 - forearm).abs() + WORKSPACE_MARGIN, A2 + forearm - WORKSPACE_MARGIN);
     let offset = SHOULDER_OFFSET + WORKSPACE_MARGIN;
     let mut p = *p;
     let horizontal = p.xy().norm();
     if horizontal < offset {
-        // Out to the cylinder, along the goal's own horizontal direction (the wrist's, on the axis).
-        let toward = if horizontal > 1e-9 { p.xy() / horizontal } else { wrist.xy().normalize() };
-        p.x = toward.x * offset;
-        p.y = toward.y * offset;
+        let (direction, radius) = if horizontal > 1e-9 {
+            (p.y.atan2(p.x), offset)
+        } else {
+            // On the cylinder itself (x1 = 0, where the task's own pull along x1 leads) at the current q1:
+            // q1 = atan2(y, x) − atan2(d2 + d3, 0).
+            (kin.sin_q[0].atan2(kin.cos_q[0]) + core::f64::consts::FRAC_PI_2, SHOULDER_OFFSET)
+        };
+        p.x = radius * direction.cos();
+        p.y = radius * direction.sin();
     }
     // The in-plane distance from the z1 axis and the height, scaled into the planar arm's annulus.
     let rho = (p.xy().norm_squared() - SHOULDER_OFFSET * SHOULDER_OFFSET).max(0.0).sqrt();
@@ -159,7 +168,7 @@ fn into_workspace(p: &Vec3, wrist: &Vec3) -> Vec3 {
 /// (`inverse_kinematics::nearest`). `None` when no configuration within the limits reaches it.
 pub fn goal_configuration(kin: &Kinematics, q: &Joints, dx: &Vector6<f64>) -> Option<Joints> {
     let (p, r) = goal_of(kin, dx);
-    nearest(q, &into_workspace(&p, &kin.p_wrist_in_base()), &r)
+    nearest(q, &into_workspace(&p, kin), &r)
 }
 
 /// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax.

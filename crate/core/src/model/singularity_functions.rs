@@ -77,7 +77,8 @@ pub fn wrist_direction(kin: &Kinematics) -> Vec3 {
     kin.base_from_link[3].axis(0)
 }
 
-/// q2 that puts the wrist centre over the base axis (head = 0) for a given q3, within the joint limits:
+/// q2 that puts the wrist centre on the head-lock cylinder (head = 0: d2 + d3 from the waist axis, along
+/// y1) for a given q3, within the joint limits:
 /// head = c2 (a2 + a3 c3 + d4 s3) + s2 (d4 c3 − a3 s3) = 0.
 pub fn head_lock_q2(q3: f64) -> f64 {
     let (s3, c3) = q3.sin_cos();
