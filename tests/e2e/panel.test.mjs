@@ -137,7 +137,7 @@ test('the joint-goal sliders set the joint goal, and jgoto follows it', async ()
   });
 });
 
-test('the live plots record a singular preset: σmin rises from 0 as the wrist lock goes off, the goal is reached', async () => {
+test('the live plots record a singular preset: σmin rises from near 0 as the wrist lock goes off, the goal is reached', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     await page.evaluate(() => window.lab.loadPreset('ready-all-three'));
     await page.waitForFunction(() => window.lab.state().time > 3.5, null, { timeout: 60_000 });
@@ -147,9 +147,10 @@ test('the live plots record a singular preset: σmin rises from 0 as the wrist l
     assert.ok(h.time[0] < 0.5 && h.time[n - 1] - h.time[0] <= 10, `times ${h.time[0]} … ${h.time[n - 1]}`);
     assert.ok(h.time.every((t, i) => i === 0 || t > h.time[i - 1]), 'sample times increase');
     assert.equal(h.torqueRatio.length, 6 * n);
-    // At the start the arm is at the ready pose: in all three locks, J singular.
+    // At the start the arm is at the ready pose, the wrist 3° from straight: in all three locks, J nearly
+    // singular (not exactly: the scenarios start a little inside their bands).
     assert.equal(h.locks.wrist[0], true);
-    assert.ok(h.sigmaMin[0] < 0.01, `σmin at the start ${h.sigmaMin[0]}`);
+    assert.ok(h.sigmaMin[0] < 0.015, `σmin at the start ${h.sigmaMin[0]}`);
     assert.ok(h.positionError[0] > 0.1, `distance at the start ${h.positionError[0]} m`);
     // By the end it has escaped and arrived.
     assert.equal(h.locks.wrist[n - 1], false);
@@ -240,6 +241,14 @@ test('the A/B switch runs a translucent red arm with handling off from the same 
     assert.equal(await page.evaluate(() => window.labView.view.comparisonState()), null);
     await page.check('[data-compare]');
     await page.click('[data-preset="ready-all-three"]');
+    // On the way the two laws take different paths (both end at the goal: the plain law gets there too,
+    // but only by demanding many times the torque limits).
+    await page.waitForFunction(() => window.lab.state().time > 0.5, null, { timeout: 60_000 });
+    const [a0, b0] = await page.evaluate(() => [window.lab.state(), window.labView.view.comparisonState()]);
+    assert.ok(b0, 'the comparison runs');
+    assert.ok(!a0.q.every((x, i) => Math.abs(x - b0.q[i]) < 1e-3), 'the two arms moved differently');
+    const during = await redPixels('ab-on-ready-all-three');
+    assert.ok(during > before + 200, `the red comparison arm is drawn: ${before} → ${during} red pixels`);
     await page.waitForFunction(() => window.lab.state().time > 3.5, null, { timeout: 60_000 });
     const [a, b] = await page.evaluate(() => [window.lab.state(), window.labView.view.comparisonState()]);
     assert.ok(b, 'the comparison runs');
@@ -247,12 +256,9 @@ test('the A/B switch runs a translucent red arm with handling off from the same 
     assert.equal(b.preset, 'ready-all-three');
     assert.ok(a.torqueRatioPeak < 1, `A (handling on) peak ratio ${a.torqueRatioPeak}`);
     assert.ok(b.torqueRatioPeak > 1, `B (handling off) peak ratio ${b.torqueRatioPeak}`);
-    assert.ok(!a.q.every((x, i) => Math.abs(x - b.q[i]) < 1e-3), 'the two arms moved differently');
     await frames(page);
     const text = await page.textContent('#comparison-readout');
     assert.match(text, /handling off/);
-    const during = await redPixels('ab-on-ready-all-three');
-    assert.ok(during > before + 200, `the red comparison arm is drawn: ${before} → ${during} red pixels`);
     // B turns it off again; the comparison stops.
     await page.keyboard.press('b');
     await frames(page);
