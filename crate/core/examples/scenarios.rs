@@ -52,7 +52,7 @@ fn run(name: &str, settings: Settings) -> Outcome {
         angle_error: orientation_error(&last.goal.orientation, &last.pose.orientation).norm(),
         ratio_peak: last.torque_ratio_peak,
         step_at_switch,
-        diverged: last.diverged,
+        diverged: lab.state().diverged,
     }
 }
 

@@ -59,6 +59,7 @@ pub fn presets() -> Vec<Preset> {
     let elbow_wrist = Joints::new(0.2, -0.6, elbow_q3, 0.3, WRIST_OFFSET, 0.2);
     let mut ready = ready_pose();
     ready[4] = WRIST_OFFSET;
+    let beside_head = Joints::new(1.2, head_lock_q2(0.9) + deg(20.0), 0.9, 0.3, 0.8, 0.2);
     let tilted = Joints::new(0.3, -0.8, 1.2, -1.0, deg(20.0), 0.2);
     let tilted_across = Joints::new(0.3, -0.8, 1.2, -1.0 + deg(170.0), deg(20.0), 0.2 - deg(170.0));
     vec![
@@ -136,6 +137,16 @@ pub fn presets() -> Vec<Preset> {
             description: "Wrist tilted 20°; the goal tilts it 20° the other way, so the path turns about x4 with the wrist straight",
             q0: tilted,
             goal: Pose::of(&Kinematics::new(&tilted_across)),
+        },
+        Preset {
+            name: "approach-past-head",
+            description: "Wrist 31 cm from the waist axis; goal 137° round it at the same height, so the straight path would cut through the head-lock cylinder",
+            q0: beside_head,
+            goal: {
+                let start = Pose::of(&Kinematics::new(&beside_head));
+                let turn = UnitQuaternion::from_axis_angle(&Vec3::z_axis(), -2.4);
+                Pose { position: turn * start.position, ..start }
+            },
         },
     ]
 }

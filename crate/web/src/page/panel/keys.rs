@@ -29,10 +29,15 @@ const SHORTCUTS: [(&str, &str); 15] = [
 ];
 
 /// The lab in a few steps, for the help overlay.
-const LAB_STEPS: [&str; 5] = [
-    "Pick a scenario (a button under Scenarios, or 1 – 9): the arm starts at a singular pose in goto mode.",
+const LAB_STEPS: [&str; 6] = [
+    "Pick a scenario (a button under Scenarios, or 1 – 9): the arm starts a few degrees inside a lock (or, \
+     for the approach scenarios, outside one) in goto mode.",
     "Watch it with singularity handling on: the lock lights, the escape, the torque bars staying green.",
-    "Untick Singularity handling and load it again: with the torque limit off, the bars and the status      strip turn red when the plain law asks for more torque than the motors have.",
+    "A light comes on at its bound and n′ counts the directions still controlled (6 minus the lit locks). \
+     With blending on the law starts acting at 1.5× the bound, before the light: the percentage beside each \
+     light is how much of that lock's treatment the law applies now.",
+    "Untick Singularity handling and load it again: with the torque limit off, the bars and the status \
+     strip turn red when the plain law asks for more torque than the motors have.",
     "Tick A/B to run both at once: the red translucent arm is the one without handling.",
     "Change gains, bounds or velocity limits under Settings; the address bar keeps a link to what you see.",
 ];

@@ -41,20 +41,35 @@ impl Singularities {
         }
     }
 
-    /// Writes the measures line.
+    /// Writes the measures line and each light's law weight (how much of the lock's treatment OpDynamics
+    /// applies now: with blending it starts at 1.5× the bound, before the light comes on).
     pub(super) fn show_measures(&self, lab: &Lab) {
         let s = lab.state();
         let f = SingularityFunctions::new(&s.q);
         let b = lab.settings().singularity_bound;
+        let w = s.singularity_weights;
+        let percent = |x: f64| format!("{:.0} %", 100.0 * x);
+        for (light, weight) in self.lights.iter().zip([w.head, w.elbow, w.wrist]) {
+            light.set_attribute("data-weight", &format!("{weight:.3}")).ok();
+            light
+                .set_attribute(
+                    "title",
+                    &format!("the law applies {} of this lock's treatment", percent(weight)),
+                )
+                .ok();
+        }
         self.measures.set_text_content(Some(&format!(
-            "n′ = {} · head {:+.3} m (bound {}) · elbow {:+.3} m (bound {}) · wrist {:+.3} (bound {})",
+            "n′ = {} · head {:+.3} m (bound {}, law {}) · elbow {:+.3} m (bound {}, law {}) · wrist {:+.3} (bound {}, law {})",
             6 - s.singularities.count(),
             f.head,
             b.head,
+            percent(w.head),
             f.elbow,
             b.elbow,
+            percent(w.elbow),
             f.wrist,
-            b.wrist
+            b.wrist,
+            percent(w.wrist)
         )));
     }
 }
