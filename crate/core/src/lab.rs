@@ -222,7 +222,7 @@ impl Lab {
         let d = Dynamics::new(&self.state.q, &self.state.dq, s.rotor_inertia);
         let functions = SingularityFunctions::of(&d.kin);
         let locks = self.locks.update(&functions, &s.singularity_bound);
-        let weights = Weights::new(&functions, &s.singularity_bound);
+        let weights = Weights::new(&functions, &s.singularity_bound, s.singularity_blend_band);
         let sample;
         let target = match self.mode {
             Mode::Float => Target::None,
@@ -350,7 +350,11 @@ impl Lab {
         if !settings.singularity_handling {
             Weights::default()
         } else if settings.singularity_blend {
-            Weights::new(&SingularityFunctions::new(&self.state.q), &settings.singularity_bound)
+            Weights::new(
+                &SingularityFunctions::new(&self.state.q),
+                &settings.singularity_bound,
+                settings.singularity_blend_band,
+            )
         } else {
             let on = |flag: bool| if flag { 1.0 } else { 0.0 };
             Weights { head: on(self.locks.head), elbow: on(self.locks.elbow), wrist: on(self.locks.wrist) }

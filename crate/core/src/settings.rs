@@ -31,6 +31,10 @@ pub struct SingularityBound {
 /// The relative width of the hysteresis band above each singularity bound.
 pub const HYSTERESIS: f64 = 0.25;
 
+/// The default of `singularityBlendBand`: how far above each bound the blend band reaches, relative to
+/// the bound. A lock's law weight goes from 0 at (1 + band) · bound to 1 at the bound, and is 1 inside.
+pub const BLEND_BAND: f64 = 0.5;
+
 impl Default for SingularityBound {
     /// Head 0.08 m off the base axis, elbow 0.12 m (about 16° from straight), wrist |s5| 0.15 (about 8.6°):
     /// well before the analytic singularities, as the handout asks.
@@ -69,6 +73,9 @@ pub struct Settings {
     /// Blend the singular and non-singular laws across a band above each bound (true, the lab's
     /// improvement: no torque jump at a flag switch) or switch on the flags as the handout does (false).
     pub singularity_blend: bool,
+    /// How far above each bound the blend band reaches, relative to the bound \[1\]: a lock's law weight
+    /// rises from 0 at (1 + band) · bound to 1 at the bound.
+    pub singularity_blend_band: f64,
     /// When the controller considers itself in each lock.
     pub singularity_bound: SingularityBound,
     /// Include the reflected rotor inertia G²·Jm in the simulated and the controller's A.
@@ -94,6 +101,7 @@ impl Default for Settings {
             torque_limits: Joints::from(TORQUE_LIMITS),
             singularity_handling: true,
             singularity_blend: true,
+            singularity_blend_band: BLEND_BAND,
             singularity_bound: SingularityBound::default(),
             rotor_inertia: true,
             push_stiffness: 1000.0,
@@ -124,6 +132,8 @@ pub mod range {
     /// Push-spring stiffness [N/m] (at 5000 N/m a 0.2 m pull is 1 kN, about what the arm's motors can
     /// resist).
     pub const PUSH_STIFFNESS: (f64, f64) = (0.0, 5000.0);
+    /// The blend band above each singularity bound, relative to the bound.
+    pub const BLEND_BAND: (f64, f64) = (0.05, 2.0);
 }
 
 impl Settings {
@@ -227,7 +237,7 @@ const fn flag(
 }
 
 /// Every setting, in the panel's order.
-pub const FIELDS: [Field; 17] = [
+pub const FIELDS: [Field; 18] = [
     flag("torqueLimit", "Torque limit", |s| s.torque_limit, |s| &mut s.torque_limit),
     flag(
         "singularityHandling",
@@ -290,6 +300,14 @@ pub const FIELDS: [Field; 17] = [
         range::WRIST_BOUND,
         |s| s.singularity_bound.wrist,
         |s| &mut s.singularity_bound.wrist,
+    ),
+    number(
+        "singularityBlendBand",
+        "blend band",
+        "× bound",
+        range::BLEND_BAND,
+        |s| s.singularity_blend_band,
+        |s| &mut s.singularity_blend_band,
     ),
     number(
         "pushStiffness",

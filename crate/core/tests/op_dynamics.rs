@@ -124,7 +124,7 @@ fn the_lab_solution_is_the_plain_law_with_handling_off_and_outside_every_band() 
             let f = SingularityFunctions::of(&d.kin);
             let detection = Detection {
                 locks: Locks::detect(&f, &settings.singularity_bound),
-                weights: Weights::new(&f, &settings.singularity_bound),
+                weights: Weights::new(&f, &settings.singularity_bound, settings.singularity_blend_band),
             };
             let (f_prime, dx) = (random_f_prime(&mut rng), Vector6::from_fn(|_, _| rng.range(-0.2, 0.2)));
             let input =

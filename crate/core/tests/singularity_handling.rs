@@ -267,7 +267,7 @@ fn random_starts_near_singularities_never_diverge_and_mostly_arrive() {
             let t =
                 Joints::from_fn(|i, _| (q[i] + rng.range(-0.5, 0.5)).clamp(Q_MIN[i] + 0.1, Q_MAX[i] - 0.1));
             let f = SingularityFunctions::new(&t);
-            let band = 1.0 + puma_core::control::detection::BLEND_BAND;
+            let band = 1.0 + puma_core::settings::BLEND_BAND;
             if f.head.abs() > band * bound.head
                 && f.elbow.abs() > band * bound.elbow
                 && f.wrist.abs() > band * bound.wrist

@@ -38,10 +38,6 @@ impl Locks {
     }
 }
 
-/// How far above each bound the blend band reaches, relative to the bound: a lock's weight goes from 0
-/// at (1 + BLEND_BAND) · bound to 1 at the bound, and is 1 everywhere inside.
-pub const BLEND_BAND: f64 = 0.5;
-
 /// Continuous weights in [0, 1] of the three locks, from the singularity measures (C¹ smoothstep).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Weights {
@@ -50,19 +46,19 @@ pub struct Weights {
     pub wrist: f64,
 }
 
-fn weight(value: f64, bound: f64) -> f64 {
-    let t = ((1.0 + BLEND_BAND) * bound - value.abs()) / (BLEND_BAND * bound);
+fn weight(value: f64, bound: f64, band: f64) -> f64 {
+    let t = ((1.0 + band) * bound - value.abs()) / (band * bound);
     let t = t.clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
 }
 
 impl Weights {
-    /// The weights at the functions `f`.
-    pub fn new(f: &SingularityFunctions, bound: &SingularityBound) -> Self {
+    /// The weights at the functions `f`, with the blend band `band` (relative to each bound).
+    pub fn new(f: &SingularityFunctions, bound: &SingularityBound, band: f64) -> Self {
         Self {
-            head: weight(f.head, bound.head),
-            elbow: weight(f.elbow, bound.elbow),
-            wrist: weight(f.wrist, bound.wrist),
+            head: weight(f.head, bound.head, band),
+            elbow: weight(f.elbow, bound.elbow, band),
+            wrist: weight(f.wrist, bound.wrist, band),
         }
     }
 }
