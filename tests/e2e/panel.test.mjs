@@ -240,20 +240,25 @@ test('the A/B switch runs a translucent red arm with handling off from the same 
     const before = await redPixels('ab-off');
     assert.equal(await page.evaluate(() => window.labView.view.comparisonState()), null);
     await page.check('[data-compare]');
-    await page.click('[data-preset="ready-all-three"]');
+    await page.click('[data-preset="elbow-wrist"]');
     // On the way the two laws take different paths (both end at the goal: the plain law gets there too,
     // but only by demanding many times the torque limits).
     await page.waitForFunction(() => window.lab.state().time > 0.5, null, { timeout: 60_000 });
     const [a0, b0] = await page.evaluate(() => [window.lab.state(), window.labView.view.comparisonState()]);
     assert.ok(b0, 'the comparison runs');
     assert.ok(!a0.q.every((x, i) => Math.abs(x - b0.q[i]) < 1e-3), 'the two arms moved differently');
-    const during = await redPixels('ab-on-ready-all-three');
+    // The red arm shows most where the two paths are farthest apart: look a few times on the way.
+    let during = 0;
+    for (const t of [0.6, 0.9, 1.2]) {
+      await page.waitForFunction((t) => window.lab.state().time > t, t, { timeout: 60_000 });
+      during = Math.max(during, await redPixels(`ab-on-elbow-wrist-${t}`));
+    }
     assert.ok(during > before + 200, `the red comparison arm is drawn: ${before} → ${during} red pixels`);
     await page.waitForFunction(() => window.lab.state().time > 3.5, null, { timeout: 60_000 });
     const [a, b] = await page.evaluate(() => [window.lab.state(), window.labView.view.comparisonState()]);
     assert.ok(b, 'the comparison runs');
     assert.ok(Math.abs(b.time - a.time) < 1e-9, `in step: ${a.time} vs ${b.time}`);
-    assert.equal(b.preset, 'ready-all-three');
+    assert.equal(b.preset, 'elbow-wrist');
     assert.ok(a.torqueRatioPeak < 1, `A (handling on) peak ratio ${a.torqueRatioPeak}`);
     assert.ok(b.torqueRatioPeak > 1, `B (handling off) peak ratio ${b.torqueRatioPeak}`);
     await frames(page);

@@ -218,11 +218,11 @@ impl Lab {
 
     /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
     fn tick(&mut self) -> bool {
-        let s = self.settings;
-        let d = Dynamics::new(&self.state.q, &self.state.dq, s.rotor_inertia);
+        let settings = self.settings;
+        let d = Dynamics::new(&self.state.q, &self.state.dq, settings.rotor_inertia);
         let functions = SingularityFunctions::of(&d.kin);
-        let locks = self.locks.update(&functions, &s.singularity_bound);
-        let weights = Weights::new(&functions, &s.singularity_bound, s.singularity_blend_band);
+        let locks = self.locks.update(&functions, &settings.singularity_bound);
+        let weights = Weights::new(&functions, &settings.singularity_bound, settings.singularity_blend_band);
         let sample;
         let target = match self.mode {
             Mode::Float => Target::None,
@@ -237,28 +237,34 @@ impl Lab {
             }
         };
         let detection = Detection { locks, weights };
-        let tau_commanded =
-            match command(self.mode, &d, target, &Gains::from(&s), &detection, &mut LabSolution::default()) {
-                Ok(tau) => tau,
-                Err(failure) => {
-                    self.diverged = true;
-                    self.message = format!("stopped at t = {:.3} s: {failure}", self.state.time);
-                    return false;
-                }
-            };
-        let tau = if s.torque_limit {
-            tau_commanded.zip_map(&s.torque_limits, |t, limit| t.clamp(-limit, limit))
+        let tau_commanded = match command(
+            self.mode,
+            &d,
+            target,
+            &Gains::from(&settings),
+            &detection,
+            &mut LabSolution::default(),
+        ) {
+            Ok(tau) => tau,
+            Err(failure) => {
+                self.diverged = true;
+                self.message = format!("stopped at t = {:.3} s: {failure}", self.state.time);
+                return false;
+            }
+        };
+        let tau = if settings.torque_limit {
+            tau_commanded.zip_map(&settings.torque_limits, |t, limit| t.clamp(-limit, limit))
         } else {
             tau_commanded
         };
         // The push spring is an external force: added to what the motors apply, never clamped.
         let applied = match &self.push {
-            Some(push) => tau + push.torque(&d.kin, &self.state.dq, s.push_stiffness),
+            Some(push) => tau + push.torque(&d.kin, &self.state.dq, settings.push_stiffness),
             None => tau,
         };
-        match integrate(&self.state, &d, &applied, s.dt()) {
+        match integrate(&self.state, &d, &applied, settings.dt()) {
             Ok(next) => {
-                let ratio = tau_commanded.component_div(&s.torque_limits).abs().max();
+                let ratio = tau_commanded.component_div(&settings.torque_limits).abs().max();
                 self.torque_ratio_peak = self.torque_ratio_peak.max(ratio);
                 self.state = next;
                 self.locks = locks;

@@ -49,9 +49,9 @@ fn group(name: &str) -> Vec<(&'static str, &'static Field)> {
 /// Applies a partial settings object to a copy of `base` and checks the whole result: types here, ranges
 /// by `Settings::validate`. Each key is a table name, or a group's name with an object of its fields.
 pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, InputError> {
-    let mut s = *base;
+    let mut settings = *base;
     if partial.is_undefined() {
-        return Ok(s);
+        return Ok(settings);
     }
     if !is_plain_object(partial) {
         return Err(InputError::Invalid {
@@ -62,7 +62,7 @@ pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, Inpu
     for name in keys(partial) {
         let value = get(partial, &name);
         if let Some(f) = field(&name) {
-            read_field(f, &mut s, &value)?;
+            read_field(f, &mut settings, &value)?;
             continue;
         }
         let parts = group(&name);
@@ -86,9 +86,9 @@ pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, Inpu
                     reason: format!("field '{part}' is unknown; allowed: {allowed}"),
                 });
             };
-            read_field(f, &mut s, &get(&value, &part))?;
+            read_field(f, &mut settings, &get(&value, &part))?;
         }
     }
-    s.validate()?;
-    Ok(s)
+    settings.validate()?;
+    Ok(settings)
 }
