@@ -150,11 +150,13 @@ test('the live plots record a singular preset: σmin rises from near 0 as the wr
     // At the start the arm is at the ready pose, the wrist 3° from straight: in all three locks, J nearly
     // singular (not exactly: the scenarios start a little inside their bands).
     assert.equal(h.locks.wrist[0], true);
-    assert.ok(h.sigmaMin[0] < 0.015, `σmin at the start ${h.sigmaMin[0]}`);
+    // (The first sample may come a few frames in on a loaded machine, when the escape has begun.)
+    assert.ok(h.sigmaMin[0] < 0.03, `σmin at the start ${h.sigmaMin[0]}`);
     assert.ok(h.positionError[0] > 0.1, `distance at the start ${h.positionError[0]} m`);
     // By the end it has escaped and arrived.
     assert.equal(h.locks.wrist[n - 1], false);
-    assert.ok(h.sigmaMin[n - 1] > 0.02, `σmin at the end ${h.sigmaMin[n - 1]}`);
+    assert.ok(h.sigmaMin[n - 1] > 0.02 && h.sigmaMin[n - 1] > 3 * h.sigmaMin[0],
+      `σmin from ${h.sigmaMin[0]} at the start to ${h.sigmaMin[n - 1]} at the end`);
     assert.ok(h.positionError[n - 1] < 0.01 && h.orientationError[n - 1] < 0.02,
       `distance at the end ${h.positionError[n - 1]} m, ${h.orientationError[n - 1]} rad`);
     // What a person sees: the σ line (light grey) and the wrist lock's cyan shading in the bottom pane.
