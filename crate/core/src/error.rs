@@ -21,13 +21,19 @@ pub enum InputError {
     NotFinite { arg: &'static str, index: Option<usize>, value: f64 },
     /// A finite number outside its allowed range [min, max].
     OutOfRange { arg: &'static str, index: Option<usize>, value: f64, min: f64, max: f64 },
-    /// A name that is not one of the allowed names (a mode, a setting, a preset).
+    /// A name that is not one of the allowed names (a mode, a setting, a preset); shown cut to
+    /// `Cut::MAX` characters.
     UnknownName { arg: &'static str, name: String, allowed: String },
+    /// An argument (or one of its properties or elements) whose reading threw: a getter or a Proxy trap;
+    /// `thrown` describes what it threw ("Error: x"), shown cut to `Cut::MAX` characters.
+    Unreadable { arg: &'static str, index: Option<usize>, thrown: String },
     /// Anything else, described in words.
     Invalid { arg: &'static str, reason: String },
 }
 
-/// Formats a number the way JavaScript prints it (NaN, Infinity, -Infinity).
+/// Formats a number in short form with JavaScript's names for the non-finite ones: NaN, Infinity,
+/// -Infinity; 0.25 or 1500 in decimal, and 1e308 or 2.5e-200 with an exponent outside [1e-6, 1e15), so
+/// that no number takes more than two dozen characters.
 #[derive(Clone, Copy, Debug)]
 pub struct JsNumber(pub f64);
 
@@ -38,8 +44,29 @@ impl fmt::Display for JsNumber {
             f.write_str("NaN")
         } else if x.is_infinite() {
             f.write_str(if x > 0.0 { "Infinity" } else { "-Infinity" })
-        } else {
+        } else if x == 0.0 || (1e-6..1e15).contains(&x.abs()) {
             write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+/// Formats a name or a description cut to its first `Cut::MAX` characters (and "…" when cut), so that a
+/// huge name cannot make a huge message.
+#[derive(Clone, Copy, Debug)]
+pub struct Cut<'a>(pub &'a str);
+
+impl Cut<'_> {
+    /// The most characters shown.
+    pub const MAX: usize = 40;
+}
+
+impl fmt::Display for Cut<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0.char_indices().nth(Self::MAX) {
+            Some((end, _)) => write!(f, "{}…", &self.0[..end]),
+            None => f.write_str(self.0),
         }
     }
 }
@@ -77,7 +104,10 @@ impl fmt::Display for InputError {
                 JsNumber(*max)
             ),
             Self::UnknownName { arg, name, allowed } => {
-                write!(f, "{arg} '{name}' is unknown; allowed: {allowed}")
+                write!(f, "{arg} '{}' is unknown; allowed: {allowed}", Cut(name))
+            }
+            Self::Unreadable { arg, index, thrown } => {
+                write!(f, "{} could not be read: reading it threw {}", Place(arg, *index), Cut(thrown))
             }
             Self::Invalid { arg, reason } => write!(f, "{arg} {reason}"),
         }
@@ -124,15 +154,21 @@ pub fn check_joint_goal(arg: &'static str, q: &Joints) -> Result<(), InputError>
 }
 
 /// The rotation of the quaternion `[w, x, y, z]`, normalised; an error for a zero or non-finite one.
+///
+/// Any finite non-zero quaternion is a rotation, however large or small: one whose largest component is
+/// outside [1e-100, 1e100] is divided by that component first, so that its norm neither overflows
+/// (1e200² = inf) nor underflows (1e-200² = 0). Others are normalised as they are.
 pub fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Result<UnitQuaternion<f64>, InputError> {
-    let q = Quaternion::new(w, x, y, z);
-    let norm = q.norm();
-    if !norm.is_finite() || norm < 1e-9 {
+    let largest = [w, x, y, z].iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    if !largest.is_finite() || largest == 0.0 || [w, x, y, z].iter().any(|c| c.is_nan()) {
+        let [w, x, y, z] = [w, x, y, z].map(JsNumber);
         return Err(InputError::Invalid {
             arg: "orientation",
-            reason: format!("[{w}, {x}, {y}, {z}] has norm {norm}: a rotation needs a non-zero quaternion"),
+            reason: format!("[{w}, {x}, {y}, {z}] is not a rotation: it needs a finite, non-zero quaternion"),
         });
     }
+    let q = Quaternion::new(w, x, y, z);
+    let q = if (1e-100..=1e100).contains(&largest) { q } else { q / largest };
     Ok(UnitQuaternion::from_quaternion(q))
 }
 
