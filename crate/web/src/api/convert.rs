@@ -1,30 +1,148 @@
 //! Reading JavaScript values into the core's types, and writing results back as plain JS objects.
+//!
+//! An argument may be anything a script can build: a getter that throws, a Proxy whose traps throw, a
+//! revoked Proxy, a string of millions of characters. Every read here that can run script code goes
+//! through an import that returns `Result` (`Reflect`, `Function::call`, or one declared `catch` below),
+//! so that what it throws becomes the call's own `InputError::Unreadable` instead of unwinding through
+//! wasm (which would leave the `Lab` borrowed for good and leak wasm stack). Strings are measured before
+//! they are copied into wasm memory, so a huge one is never copied.
 
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::{Array, Float64Array, Function, JsString, Object, Reflect, Symbol};
 use puma_core::error::InputError;
 use serde::Serialize;
-use wasm_bindgen::{JsCast, JsError, JsValue};
+use wasm_bindgen::prelude::*;
 
-/// Describes a JS value's kind for an error message ("a string", "undefined", "an object", ...).
+#[wasm_bindgen]
+extern "C" {
+    /// `Array.isArray(value)`, which throws for a revoked Proxy.
+    #[wasm_bindgen(js_namespace = Array, js_name = isArray, catch)]
+    fn try_is_array(value: &JsValue) -> Result<bool, JsValue>;
+
+    /// `Object.keys(object)`, which runs a Proxy's `ownKeys` and `getOwnPropertyDescriptor` traps.
+    #[wasm_bindgen(js_namespace = Object, js_name = keys, catch)]
+    fn try_keys(object: &JsValue) -> Result<Array, JsValue>;
+}
+
+/// The longest string copied whole into wasm \[UTF-16 code units\]; longer ones are cut first.
+const STRING_MAX: u32 = 100;
+
+/// `value` as a Rust string if it is a JS string, cut to `STRING_MAX` code units (and "…") before it is
+/// copied out of JavaScript.
+pub fn short_string(value: &JsValue) -> Option<String> {
+    let text: &JsString = value.dyn_ref()?;
+    if text.length() <= STRING_MAX {
+        return text.as_string();
+    }
+    text.slice(0, STRING_MAX).as_string().map(|s| s + "…")
+}
+
+/// `a` or `an` before a type name ("a Date", "an Int8Array").
+fn article(name: &str) -> String {
+    let vowel = name.starts_with(['a', 'e', 'i', 'o', 'u', 'A', 'E', 'I', 'O', 'U']);
+    format!("{} {name}", if vowel { "an" } else { "a" })
+}
+
+/// `%TypedArray%.prototype`'s own getters, which read a typed array's internal slots without looking at
+/// its prototype chain or its own properties (either may be a Proxy or lie).
+struct TypedArrayGetters {
+    /// The `Symbol.toStringTag` getter: the array's type name, or undefined for anything else.
+    name: Function,
+    /// The `length` getter: its length (0 once its buffer is detached).
+    length: Function,
+}
+
+thread_local! {
+    static TYPED_ARRAY: TypedArrayGetters = {
+        let float64_prototype = Object::get_prototype_of(&Float64Array::new_with_length(0));
+        let prototype = Object::get_prototype_of(&float64_prototype);
+        let getter = |key: &JsValue| -> Function {
+            let descriptor = Reflect::get_own_property_descriptor(&prototype, key)
+                .expect("%TypedArray%.prototype is an ordinary object");
+            Reflect::get(&descriptor, &"get".into()).expect("a property descriptor is a plain object").unchecked_into()
+        };
+        TypedArrayGetters { name: getter(&Symbol::to_string_tag().into()), length: getter(&"length".into()) }
+    };
+}
+
+/// The type of a typed array ("Float64Array"), or `None` for anything else (a Proxy of one included).
+fn typed_array_name(value: &JsValue) -> Option<String> {
+    if !value.is_object() {
+        return None;
+    }
+    TYPED_ARRAY.with(|g| g.name.call0(value).ok().as_ref().and_then(short_string))
+}
+
+/// `Array.isArray(value)`; reading a revoked Proxy is an error naming `arg`.
+fn is_array(arg: &'static str, value: &JsValue) -> Result<bool, InputError> {
+    try_is_array(value).map_err(|thrown| unreadable(arg, None, &thrown))
+}
+
+/// Describes a JS value's kind for an error message ("a string ('abc')", "undefined", "an object",
+/// "a Date", "a Float32Array", ...). Never throws: what cannot be read is "an object".
 pub fn describe(value: &JsValue) -> String {
     if value.is_undefined() {
         "undefined".into()
     } else if value.is_null() {
         "null".into()
-    } else if let Some(s) = value.as_string() {
-        let shown: String = s.chars().take(20).collect();
-        format!("a string ('{shown}')")
+    } else if value.is_string() {
+        let text = short_string(value).unwrap_or_default();
+        let shown: String = text.chars().take(20).collect();
+        let cut = if shown.len() < text.len() { "…" } else { "" };
+        format!("a string ('{shown}{cut}')")
     } else if let Some(b) = value.as_bool() {
         format!("a boolean ({b})")
     } else if value.as_f64().is_some() {
         "a number".into()
-    } else if Array::is_array(value) {
-        "an array".into()
+    } else if value.is_symbol() {
+        "a symbol".into()
+    } else if value.is_bigint() {
+        "a bigint".into()
     } else if value.is_function() {
         "a function".into()
+    } else if let Some(name) = typed_array_name(value) {
+        article(&name)
+    } else if try_is_array(value).unwrap_or(false) {
+        "an array".into()
     } else {
-        "an object".into()
+        class_name(value).map_or_else(|| "an object".into(), |name| article(&name))
     }
+}
+
+/// The name of an object's class when it is not a plain object ("Date", "Map", "RegExp"), read through
+/// `Reflect`; `None` for plain objects and whatever cannot be read.
+fn class_name(value: &JsValue) -> Option<String> {
+    let prototype = Reflect::get_prototype_of(value).ok()?;
+    if prototype.is_null() || prototype == object_prototype() {
+        return None;
+    }
+    let constructor = Reflect::get(&prototype, &"constructor".into()).ok()?;
+    let name = short_string(&Reflect::get(&constructor, &"name".into()).ok()?)?;
+    let plain = name.chars().all(|c| c.is_alphanumeric() || c == '_' || c == '$');
+    (plain && !name.is_empty()).then_some(name)
+}
+
+/// `Object.prototype`.
+fn object_prototype() -> Object {
+    Object::get_prototype_of(&Object::new())
+}
+
+/// What a read threw, for a message: "Error: x" for an error, the value described otherwise.
+fn thrown_text(thrown: &JsValue) -> String {
+    if thrown.is_string() {
+        return format!("'{}'", short_string(thrown).unwrap_or_default());
+    }
+    if thrown.is_object() {
+        let text = |key: &str| Reflect::get(thrown, &key.into()).ok().as_ref().and_then(short_string);
+        if let Some(message) = text("message") {
+            return format!("{}: {message}", text("name").unwrap_or_else(|| "Error".into()));
+        }
+    }
+    describe(thrown)
+}
+
+/// The error for a read of `arg` (element `index`) that threw `thrown`.
+pub fn unreadable(arg: &'static str, index: Option<usize>, thrown: &JsValue) -> InputError {
+    InputError::Unreadable { arg, index, thrown: thrown_text(thrown) }
 }
 
 /// Reads one finite number.
@@ -36,39 +154,46 @@ pub fn read_number(arg: &'static str, index: Option<usize>, value: &JsValue) -> 
     }
 }
 
-/// Reads an array (or Float64Array) of exactly `N` finite numbers.
+/// Reads an array (or Float64Array) of exactly `N` finite numbers; other typed arrays are refused by name.
 pub fn read_array<const N: usize>(arg: &'static str, value: &JsValue) -> Result<[f64; N], InputError> {
+    let length = match typed_array_name(value).as_deref() {
+        Some("Float64Array") => TYPED_ARRAY.with(|g| g.length.call0(value)),
+        Some(name) => return Err(InputError::NotAnArray { arg, found: article(name) }),
+        None if is_array(arg, value)? => Reflect::get(value, &"length".into()),
+        None => return Err(InputError::NotAnArray { arg, found: describe(value) }),
+    };
+    let length = length.map_err(|thrown| unreadable(arg, None, &thrown))?;
+    match length.as_f64() {
+        Some(got) if got == N as f64 => {}
+        Some(got) if got >= 0.0 && got.fract() == 0.0 => {
+            return Err(InputError::WrongLength { arg, got: got as usize, expected: N });
+        }
+        _ => {
+            return Err(InputError::Invalid {
+                arg,
+                reason: format!("has a length that is {}, not a whole number", describe(&length)),
+            });
+        }
+    }
     let mut out = [0.0; N];
-    if let Some(typed) = value.dyn_ref::<Float64Array>() {
-        let got = typed.length() as usize;
-        if got != N {
-            return Err(InputError::WrongLength { arg, got, expected: N });
-        }
-        typed.copy_to(&mut out);
-        for (i, &x) in out.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(InputError::NotFinite { arg, index: Some(i), value: x });
-            }
-        }
-        return Ok(out);
-    }
-    if !Array::is_array(value) {
-        return Err(InputError::NotAnArray { arg, found: describe(value) });
-    }
-    let array: &Array = value.unchecked_ref();
-    let got = array.length() as usize;
-    if got != N {
-        return Err(InputError::WrongLength { arg, got, expected: N });
-    }
     for (i, slot) in out.iter_mut().enumerate() {
-        *slot = read_number(arg, Some(i), &array.get(i as u32))?;
+        let element =
+            Reflect::get_u32(value, i as u32).map_err(|thrown| unreadable(arg, Some(i), &thrown))?;
+        *slot = read_number(arg, Some(i), &element)?;
     }
     Ok(out)
 }
 
-/// Turns an input error into the JS `Error` that `function` throws.
+/// Turns an input error into the JS `Error` that `function` throws. The core keeps each part of a message
+/// short; the cut at `MESSAGE_MAX` characters only guarantees the bound.
 pub fn js_error(function: &str, error: &InputError) -> JsError {
-    JsError::new(&format!("{function}: {error}"))
+    /// The longest message thrown \[characters\].
+    const MESSAGE_MAX: usize = 299;
+    let message = format!("{function}: {error}");
+    match message.char_indices().nth(MESSAGE_MAX - 1) {
+        Some((end, _)) => JsError::new(&format!("{}…", &message[..end])),
+        None => JsError::new(&message),
+    }
 }
 
 /// A plain JS array of numbers.
@@ -94,20 +219,25 @@ pub fn set(object: &Object, key: &str, value: &JsValue) {
     Reflect::set(object, &JsValue::from_str(key), value).expect("setting a property of a plain object");
 }
 
-/// Whether `value` is an object that is neither an array nor a function.
-pub fn is_plain_object(value: &JsValue) -> bool {
-    value.is_object() && !Array::is_array(value) && !value.is_function()
+/// Whether `value` is a plain object: `{ ... }` or `Object.create(null)`, or a Proxy of one; not an
+/// array, a function, a Date, a Map, a RegExp or an instance of any other class. Reading the prototype of
+/// a Proxy that throws is an error naming `arg`.
+pub fn is_plain_object(arg: &'static str, value: &JsValue) -> Result<bool, InputError> {
+    if !value.is_object() {
+        return Ok(false);
+    }
+    let prototype = Reflect::get_prototype_of(value).map_err(|thrown| unreadable(arg, None, &thrown))?;
+    Ok(prototype.is_null() || prototype == object_prototype())
 }
 
-/// The own enumerable property names of a plain object.
-pub fn keys(object: &JsValue) -> Vec<String> {
-    let object: &Object = object.unchecked_ref();
-    Object::keys(object).iter().filter_map(|k| k.as_string()).collect()
+/// The own enumerable property names of a plain object, as JS strings (not yet copied into wasm).
+pub fn keys(arg: &'static str, object: &JsValue) -> Result<Vec<JsValue>, InputError> {
+    Ok(try_keys(object).map_err(|thrown| unreadable(arg, None, &thrown))?.iter().collect())
 }
 
-/// `object[key]` (undefined when it has none).
-pub fn get(object: &JsValue, key: &str) -> JsValue {
-    Reflect::get(object, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+/// `object[key]` (undefined when it has none); a getter or trap that throws is an error naming `arg`.
+pub fn get(arg: &'static str, object: &JsValue, key: &JsValue) -> Result<JsValue, InputError> {
+    Reflect::get(object, key).map_err(|thrown| unreadable(arg, None, &thrown))
 }
 
 /// `value` as plain JS data: structs become objects, sequences arrays, `None` null.

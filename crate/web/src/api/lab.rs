@@ -2,13 +2,13 @@
 //!
 //! Every argument is read and checked here or in the core; a call that throws changes nothing.
 
-use super::convert::{describe, get, is_plain_object, js_error, read_array, read_number};
+use super::convert::{describe, get, is_plain_object, js_error, read_array, read_number, short_string};
 use super::settings::read_partial;
 use super::state::presets_array;
 pub use super::state::state_object;
 use js_sys::{Array, Object};
 use puma_core::control::modes::Mode;
-use puma_core::error::InputError;
+use puma_core::error::{InputError, JsNumber};
 use puma_core::lab::{Lab, MAX_STEP_TICKS};
 use puma_core::math::{Joints, Vec3};
 use puma_core::settings::Settings;
@@ -72,15 +72,16 @@ impl JsLab {
             return Ok(());
         }
         let fail = |e: InputError| js_error("setPush", &e);
-        if !is_plain_object(&push) {
+        if !is_plain_object("push", &push).map_err(fail)? {
             return Err(fail(InputError::Invalid {
                 arg: "push",
                 reason: format!("must be {{ link, point, target }} or null, got {}", describe(&push)),
             }));
         }
-        let link = read_number("link", None, &get(&push, "link")).map_err(fail)?;
-        let point = Vec3::from(read_array::<3>("point", &get(&push, "point")).map_err(fail)?);
-        let target = Vec3::from(read_array::<3>("target", &get(&push, "target")).map_err(fail)?);
+        let field = |name: &'static str| get(name, &push, &name.into()).map_err(fail);
+        let link = read_number("link", None, &field("link")?).map_err(fail)?;
+        let point = Vec3::from(read_array::<3>("point", &field("point")?).map_err(fail)?);
+        let target = Vec3::from(read_array::<3>("target", &field("target")?).map_err(fail)?);
         let push = puma_core::push::Push::new(link, point, target).map_err(fail)?;
         self.lab.set_push(Some(push));
         Ok(())
@@ -101,7 +102,7 @@ impl JsLab {
     /// Switches to the mode called `name`.
     #[wasm_bindgen(js_name = setMode)]
     pub fn set_mode(&mut self, name: JsValue) -> Result<(), JsError> {
-        let mode = match name.as_string() {
+        let mode = match short_string(&name) {
             Some(text) => Mode::from_name(&text).ok_or(InputError::UnknownName {
                 arg: "mode",
                 name: text,
@@ -127,14 +128,15 @@ impl JsLab {
     #[wasm_bindgen(js_name = setGoal)]
     pub fn set_goal(&mut self, goal: JsValue) -> Result<(), JsError> {
         let fail = |e: InputError| js_error("setGoal", &e);
-        if !is_plain_object(&goal) {
+        if !is_plain_object("goal", &goal).map_err(fail)? {
             return Err(fail(InputError::Invalid {
                 arg: "goal",
                 reason: format!("must be an object {{ position, orientation? }}, got {}", describe(&goal)),
             }));
         }
-        let position = Vec3::from(read_array::<3>("position", &get(&goal, "position")).map_err(fail)?);
-        let orientation = get(&goal, "orientation");
+        let field = |name: &'static str| get(name, &goal, &name.into()).map_err(fail);
+        let position = Vec3::from(read_array::<3>("position", &field("position")?).map_err(fail)?);
+        let orientation = field("orientation")?;
         let orientation = if orientation.is_undefined() {
             None
         } else {
@@ -150,7 +152,7 @@ impl JsLab {
         if n.fract() != 0.0 || n < 0.0 || n > f64::from(MAX_STEP_TICKS) {
             return Err(fail(InputError::Invalid {
                 arg: "ticks",
-                reason: format!("= {n} must be a whole number in [0, {MAX_STEP_TICKS}]"),
+                reason: format!("= {} must be a whole number in [0, {MAX_STEP_TICKS}]", JsNumber(n)),
             }));
         }
         self.lab.step(n as u32).map_err(fail)
@@ -170,7 +172,7 @@ impl JsLab {
     #[wasm_bindgen(js_name = loadPreset)]
     pub fn load_preset(&mut self, name: JsValue) -> Result<(), JsError> {
         let fail = |e: InputError| js_error("loadPreset", &e);
-        let Some(name) = name.as_string() else {
+        let Some(name) = short_string(&name) else {
             return Err(fail(InputError::Invalid {
                 arg: "name",
                 reason: format!("must be a string, got {}", describe(&name)),

@@ -2,15 +2,20 @@
 
 use super::convert::{js_error, numbers, read_array, row_major, set};
 use js_sys::Object;
+use puma_core::error::check_range;
 use puma_core::math::Joints;
 use puma_core::model::dynamics::{coriolis_torque, gravity_torque, mass_matrix};
 use puma_core::model::kinematics::Kinematics;
 use puma_core::model::puma560::ROTOR_INERTIA;
 use puma_core::model::singularity_functions::SingularityFunctions;
+use puma_core::sim::MAX_RATE;
 use wasm_bindgen::prelude::*;
 
 /// The PUMA 560 model at joint angles `q` \[rad\] and rates `qd` \[rad/s\] (default zeros): positions,
 /// rotation, Jacobians, A, rotor inertia, G, b and the singularity functions (`spec/js-api.md`).
+///
+/// Each rate must lie within ±`MAX_RATE` (100 rad/s, the rate the simulation takes as divergence; the
+/// PUMA's own maximum is about 4 rad/s), where b, quadratic in `qd`, stays far from overflow.
 #[wasm_bindgen(js_name = pumaModel)]
 pub fn puma_model(q: JsValue, qd: JsValue) -> Result<Object, JsError> {
     let q = Joints::from(read_array::<6>("q", &q).map_err(|e| js_error("pumaModel", &e))?);
@@ -19,6 +24,9 @@ pub fn puma_model(q: JsValue, qd: JsValue) -> Result<Object, JsError> {
     } else {
         Joints::from(read_array::<6>("qd", &qd).map_err(|e| js_error("pumaModel", &e))?)
     };
+    for (i, &rate) in qd.iter().enumerate() {
+        check_range("qd", Some(i), rate, -MAX_RATE, MAX_RATE).map_err(|e| js_error("pumaModel", &e))?;
+    }
     let kin = Kinematics::new(&q);
     let functions = SingularityFunctions::new(&q);
     let out = Object::new();

@@ -5,10 +5,10 @@
 //! field, the index and the allowed range in the lab's words; the core's `settings_table` test pins that
 //! the table's names are serde's.
 
-use super::convert::{describe, get, is_plain_object, keys, read_array, read_number, to_js};
+use super::convert::{describe, get, is_plain_object, keys, read_array, read_number, short_string, to_js};
 use js_sys::Object;
 use nalgebra::Vector6;
-use puma_core::error::InputError;
+use puma_core::error::{Cut, InputError};
 use puma_core::settings::{Access, FIELDS, Field, Settings, field};
 use wasm_bindgen::{JsCast, JsValue};
 
@@ -53,40 +53,43 @@ pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, Inpu
     if partial.is_undefined() {
         return Ok(s);
     }
-    if !is_plain_object(partial) {
+    if !is_plain_object("settings", partial)? {
         return Err(InputError::Invalid {
             arg: "settings",
-            reason: format!("must be an object, got {}", describe(partial)),
+            reason: format!("must be a plain object, got {}", describe(partial)),
         });
     }
-    for name in keys(partial) {
-        let value = get(partial, &name);
+    for key in keys("settings", partial)? {
+        let name = short_string(&key).unwrap_or_default();
         if let Some(f) = field(&name) {
-            read_field(f, &mut s, &value)?;
+            read_field(f, &mut s, &get(f.name, partial, &key)?)?;
             continue;
         }
         let parts = group(&name);
         let Some((_, first)) = parts.first() else {
             // `settings()`'s own names, in its order.
-            let allowed = keys(&write(&Settings::default()).into()).join(", ");
+            let names = Object::keys(&write(&Settings::default()));
+            let allowed = names.iter().filter_map(|k| k.as_string()).collect::<Vec<_>>().join(", ");
             return Err(InputError::UnknownName { arg: "setting", name, allowed });
         };
         let arg = &first.name[..name.len()];
         let allowed = parts.iter().map(|(part, _)| *part).collect::<Vec<_>>().join(", ");
-        if !is_plain_object(&value) {
+        let value = get(arg, partial, &key)?;
+        if !is_plain_object(arg, &value)? {
             return Err(InputError::Invalid {
                 arg,
                 reason: format!("must be an object {{ {allowed} }}, got {}", describe(&value)),
             });
         }
-        for part in keys(&value) {
+        for key in keys(arg, &value)? {
+            let part = short_string(&key).unwrap_or_default();
             let Some((_, f)) = parts.iter().find(|(p, _)| *p == part) else {
                 return Err(InputError::Invalid {
                     arg,
-                    reason: format!("field '{part}' is unknown; allowed: {allowed}"),
+                    reason: format!("field '{}' is unknown; allowed: {allowed}", Cut(&part)),
                 });
             };
-            read_field(f, &mut s, &get(&value, &part))?;
+            read_field(f, &mut s, &get(f.name, &value, &key)?)?;
         }
     }
     s.validate()?;
