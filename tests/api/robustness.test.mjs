@@ -153,11 +153,13 @@ test('a getter that calls back into the same lab is refused and leaves the lab u
 test('messages stay under 300 characters and huge names do not grow wasm memory', () => {
   const l = new Lab();
   const huge = 'x'.repeat(32 * 1024 * 1024);
+  const manyKeys = Object.fromEntries(Array.from({ length: 1_000_000 }, (_, i) => [`k${i}`, 0]));
   const bytes = memory.buffer.byteLength;
   const cases = [
     () => l.setMode(huge),
     () => l.loadPreset(huge),
     () => l.setSettings({ [huge]: 1 }),
+    () => l.setSettings(manyKeys),
     () => l.setSettings({ singularityBound: { [huge]: 1 } }),
     () => l.step(huge),
     () => l.setSettings({ get kpJoint() { throw new Error(huge); } }),
@@ -170,7 +172,7 @@ test('messages stay under 300 characters and huge names do not grow wasm memory'
       `${call}: an Error under 300 characters`);
   }
   const grown = memory.buffer.byteLength - bytes;
-  assert.ok(grown < 1024 * 1024, `wasm memory grew ${grown} bytes reading a 32 M-character name`);
+  assert.ok(grown < 1024 * 1024, `wasm memory grew ${grown} bytes reading a 32 M-character name or a million keys`);
   assertThrowsMessage(() => l.setMode(huge), /^setMode: mode 'x{40}…' is unknown; allowed: /);
 });
 

@@ -230,9 +230,10 @@ pub fn is_plain_object(arg: &'static str, value: &JsValue) -> Result<bool, Input
     Ok(prototype.is_null() || prototype == object_prototype())
 }
 
-/// The own enumerable property names of a plain object, as JS strings (not yet copied into wasm).
-pub fn keys(arg: &'static str, object: &JsValue) -> Result<Vec<JsValue>, InputError> {
-    Ok(try_keys(object).map_err(|thrown| unreadable(arg, None, &thrown))?.iter().collect())
+/// The own enumerable property names of a plain object: a JS array of strings, read one by one by the
+/// caller (an object of millions of keys is not copied into wasm).
+pub fn keys(arg: &'static str, object: &JsValue) -> Result<Array, InputError> {
+    try_keys(object).map_err(|thrown| unreadable(arg, None, &thrown))
 }
 
 /// `object[key]` (undefined when it has none); a getter or trap that throws is an error naming `arg`.

@@ -59,7 +59,7 @@ pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, Inpu
             reason: format!("must be a plain object, got {}", describe(partial)),
         });
     }
-    for key in keys("settings", partial)? {
+    for key in keys("settings", partial)?.iter() {
         let name = short_string(&key).unwrap_or_default();
         if let Some(f) = field(&name) {
             read_field(f, &mut s, &get(f.name, partial, &key)?)?;
@@ -81,7 +81,7 @@ pub fn read_partial(base: &Settings, partial: &JsValue) -> Result<Settings, Inpu
                 reason: format!("must be an object {{ {allowed} }}, got {}", describe(&value)),
             });
         }
-        for key in keys(arg, &value)? {
+        for key in keys(arg, &value)?.iter() {
             let part = short_string(&key).unwrap_or_default();
             let Some((_, f)) = parts.iter().find(|(p, _)| *p == part) else {
                 return Err(InputError::Invalid {
