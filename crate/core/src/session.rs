@@ -47,7 +47,7 @@ pub enum Command {
     LoadPreset(&'static str),
     /// Reset to `q` (the home pose when `None`).
     Reset(Option<Joints>),
-    /// Restore what a shared link holds (validated by `share::decode`).
+    /// Restore what a shared link holds (validated by `share::decode`), the A/B comparison included.
     Restore(Box<Shared>),
     /// Pause (true), run (false) or toggle (None).
     Pause(Option<bool>),
@@ -208,6 +208,8 @@ impl Session {
             }
             Command::Restore(shared) => {
                 crate::share::apply(lab, &shared);
+                // The link says whether the A/B arm runs; `after_reset` starts it from the restored state.
+                self.comparison = shared.compare.then(|| Comparison::new(&self.lab));
                 self.after_reset();
             }
             Command::Pause(paused) => self.clock.paused = paused.unwrap_or(!self.clock.paused),

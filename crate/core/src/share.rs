@@ -18,6 +18,8 @@ pub struct Shared {
     pub preset: Option<&'static str>,
     pub goal: Option<Pose>,
     pub joint_goal: Option<Joints>,
+    /// Whether the A/B comparison arm runs (`ab=1`).
+    pub compare: bool,
 }
 
 /// Digits kept after the decimal point: 1 µm or 1 µrad, well below anything the lab resolves.
@@ -71,6 +73,13 @@ pub fn encode(lab: &Lab) -> String {
         parts.push(format!("orientation={}", list([q.w, q.i, q.j, q.k])));
     }
     parts.join("&")
+}
+
+/// The link for `lab` with the A/B comparison arm running (`comparing`) or not: `encode`'s, with `ab=1`
+/// when it runs.
+pub fn encode_with_comparison(lab: &Lab, comparing: bool) -> String {
+    let link = encode(lab);
+    if comparing { format!("{link}&ab=1") } else { link }
 }
 
 /// `%XX` and `+` decoded (invalid escapes are kept as they are).
@@ -156,8 +165,14 @@ fn apply_setting(settings: &mut Settings, name: &str, value: &str) -> Result<(),
 /// What `hash` (with or without its leading `#`) restores, and a reason for each entry it could not use.
 pub fn decode(hash: &str) -> (Shared, Vec<String>) {
     let hash = hash.strip_prefix('#').unwrap_or(hash);
-    let mut shared =
-        Shared { settings: Settings::default(), mode: None, preset: None, goal: None, joint_goal: None };
+    let mut shared = Shared {
+        settings: Settings::default(),
+        mode: None,
+        preset: None,
+        goal: None,
+        joint_goal: None,
+        compare: false,
+    };
     let mut problems = Vec::new();
     let mut position: Option<Vec3> = None;
     let mut orientation: Option<UnitQuaternion<f64>> = None;
@@ -181,6 +196,13 @@ pub fn decode(hash: &str) -> (Shared, Vec<String>) {
                 orientation = Some(unit_quaternion(q).map_err(|e| e.to_string())?);
                 Ok(())
             }),
+            "ab" => match value.as_str() {
+                "1" | "true" | "0" | "false" => {
+                    shared.compare = matches!(value.as_str(), "1" | "true");
+                    Ok(())
+                }
+                _ => Err("use 1 or 0".into()),
+            },
             "jointGoal" => parse_fixed::<6>(&value).and_then(|q| {
                 let q = Joints::from(q);
                 check_joint_goal("jointGoal", &q).map_err(|e| e.to_string())?;

@@ -5,7 +5,7 @@ mod common;
 
 use common::dual_test;
 use puma_core::control::modes::Mode;
-use puma_core::share::{apply, decode, encode};
+use puma_core::share::{apply, decode, encode, encode_with_comparison};
 use puma_core::{Joints, Lab, Settings, Vec3};
 
 fn lab() -> Lab {
@@ -120,4 +120,18 @@ fn the_notice_text_is_short_and_printable() {
     let p = &problems[0];
     assert!(p.len() < 150, "{p}");
     assert!(!p.contains('\n'), "control characters are replaced: {p:?}");
+}
+
+#[dual_test]
+fn the_comparison_arm_round_trips() {
+    let a = lab();
+    let with = encode_with_comparison(&a, true);
+    assert_eq!(with, "mode=jhold&ab=1");
+    assert_eq!(encode_with_comparison(&a, false), encode(&a));
+    let (shared, problems) = decode(&with);
+    assert!(shared.compare && problems.is_empty(), "{problems:?}");
+    assert!(!decode(&encode(&a)).0.compare);
+    let (shared, problems) = decode("ab=maybe");
+    assert!(!shared.compare);
+    assert_eq!(problems.len(), 1, "{problems:?}");
 }

@@ -27,7 +27,10 @@ impl View {
         }
         self.frames += 1;
         if self.frames.is_multiple_of(4) {
-            let hash = puma_core::share::encode(self.session.lab());
+            let hash = puma_core::share::encode_with_comparison(
+                self.session.lab(),
+                self.session.comparison().is_some(),
+            );
             if self.hash.as_deref() != Some(hash.as_str()) {
                 if let Ok(history) = window.history() {
                     history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{hash}"))).ok();

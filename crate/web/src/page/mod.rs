@@ -202,6 +202,10 @@ impl View {
                         self.session.apply(Command::SetSettings(settings)).map_err(|e| e.to_string());
                     panel.settings_applied(reason, result, self.session.lab().settings());
                 }
+                Some(Emitted::Goal(goal)) => {
+                    let result = self.session.apply(Command::SetGoal(goal)).map_err(|e| e.to_string());
+                    panel.goal_applied(result);
+                }
                 Some(Emitted::ResetView) => self.camera = OrbitCamera::default(),
                 None => {}
             }

@@ -15,6 +15,8 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Document, Element};
 
+mod banner;
+mod goal;
 mod hud;
 mod joint_goal;
 mod keys;
@@ -36,6 +38,8 @@ pub enum Intent {
     Preset(&'static str),
     /// One joint of the joint goal [rad].
     JointGoal(usize, f64),
+    /// One entry of the typed goal (x, y, z [m], roll, pitch, yaw [°], by index), as typed.
+    Goal(usize, String),
     Reset,
     TogglePause,
     Step,
@@ -57,6 +61,8 @@ pub enum Emitted {
     /// New settings from a settings control; the page applies them and hands the outcome back with
     /// `Panel::settings_applied`. `reason` names the control whose reason line shows a refusal.
     Settings { settings: Box<Settings>, reason: Option<&'static str> },
+    /// A typed goal; the page sets it and hands the outcome back with `Panel::goal_applied`.
+    Goal(puma_core::control::Pose),
     /// Put the camera back where it started.
     ResetView,
 }
@@ -97,11 +103,14 @@ pub struct Panel {
     /// The live plots, when the page can draw 2D canvases.
     plots: Option<Plots>,
     joint_goal: joint_goal::JointGoal,
+    goal: goal::GoalForm,
     scenarios: scenarios::Scenarios,
     settings: settings_form::SettingsForm,
     keys: keys::Keyboard,
     /// The status strip over the 3D view, when the page has a `.stage`.
     hud: Option<hud::Hud>,
+    /// The banner over the view while the lab has stopped, when the page has a `.stage`.
+    banner: Option<banner::Banner>,
     /// Each joint's peak torque demand since the bars were last written, and which part of the readouts
     /// the next frame writes (0 to `READOUT_EVERY` − 1).
     pending_peak: Joints,
@@ -172,6 +181,11 @@ fn number_input(
     (row, input)
 }
 
+/// The law an arm runs, as the A/B line and the status strip name it: "handling on" or "handling off".
+fn arm_law(lab: &puma_core::lab::Lab) -> &'static str {
+    if lab.settings().singularity_handling { "handling on" } else { "handling off" }
+}
+
 /// "true" or "false", for `aria-pressed`, `data-active` and the like.
 fn flag(on: bool) -> &'static str {
     if on { "true" } else { "false" }
@@ -189,10 +203,12 @@ impl Panel {
         let readouts = readouts::Readouts::new(d, &root);
         let plots = Plots::new(d, &section(d, &root, "Plots (last 10 s)"));
         let joint_goal = joint_goal::JointGoal::new(d, &root, &mut events);
+        let goal = goal::GoalForm::new(d, &root, &mut events);
         let scenarios = scenarios::Scenarios::new(d, &root, &mut events);
         let settings = settings_form::SettingsForm::new(d, &root, &mut events);
         let keys = keys::Keyboard::new(d, &mut events);
         let hud = hud::Hud::new(d);
+        let banner = banner::Banner::new(d, &mut events);
         Some(Panel {
             document: document.clone(),
             events,
@@ -202,10 +218,12 @@ impl Panel {
             readouts,
             plots,
             joint_goal,
+            goal,
             scenarios,
             settings,
             keys,
             hud,
+            banner,
             pending_peak: Joints::zeros(),
             frames_since_readout: 0,
         })
@@ -253,6 +271,17 @@ impl Panel {
                 goal[i] = value;
                 Emitted::Session(Command::SetJointGoal(goal))
             }
+            Intent::Goal(i, text) => match text.trim().parse::<f64>() {
+                Ok(x) if x.is_finite() => {
+                    let mut entries = goal::entries(lab.goal());
+                    entries[i] = x;
+                    Emitted::Goal(goal::pose_of(entries))
+                }
+                _ => {
+                    self.goal.applied(Err(format!("'{text}' is not a number")));
+                    return None;
+                }
+            },
             Intent::Preset(name) => Emitted::Session(Command::LoadPreset(name)),
             Intent::Reset => Emitted::Session(Command::Reset(None)),
             Intent::TogglePause => Emitted::Session(Command::Pause(None)),
@@ -286,6 +315,11 @@ impl Panel {
         self.settings.show(&self.document, now);
     }
 
+    /// Shows how a typed goal fared: the refusal's reason under the fields (cleared when accepted).
+    pub fn goal_applied(&mut self, result: Result<(), String>) {
+        self.goal.applied(result);
+    }
+
     /// Shows the session's state: every frame the mode buttons, the lock lights and the run controls (each
     /// only when it changed); every `READOUT_EVERY` frames the readouts, the torque bars, the plots and the
     /// A/B line, one of them per frame. The bars show each joint's peak demand over the frames since they
@@ -306,6 +340,10 @@ impl Panel {
             0 => {
                 self.settings.follow(&self.document, lab.settings());
                 self.joint_goal.show(lab.joint_goal());
+                self.goal.show(&self.document, lab);
+                if let Some(banner) = self.banner.as_mut() {
+                    banner.show(lab);
+                }
                 self.locks.show_measures(lab);
                 self.readouts.show(lab, session.real_time_factor(), session.paused());
             }
@@ -313,7 +351,7 @@ impl Panel {
                 let peak = std::mem::replace(&mut self.pending_peak, Joints::zeros());
                 self.readouts.show_bars(lab, &peak);
                 if let Some(hud) = &self.hud {
-                    hud.show(lab, session.paused());
+                    hud.show(lab, session.comparison(), session.paused());
                 }
             }
             2 => {

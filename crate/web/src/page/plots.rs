@@ -23,6 +23,11 @@ const PANES: usize = 3;
 /// Space for a pane's title above its plot area, and on the left for the axis labels [CSS px].
 const TITLE: f64 = 14.0;
 const LEFT: f64 = 34.0;
+/// The largest axis maxima: the torque pane's (|τ|/limit) and the distance pane's ([m] and [rad]). One
+/// spike (a divergence demands 10⁸ times the limit) would otherwise rescale the pane and flatten the rest;
+/// above the cap a value is drawn at the top edge with an off-scale mark.
+const TORQUE_TOP_MAX: f64 = 5.0;
+const DISTANCE_TOP_MAX: f64 = 2.0;
 
 /// The plots' canvas.
 pub struct Plots {
@@ -125,6 +130,45 @@ impl Plots {
         ctx.fill_text("0", 2.0, a.y + a.h - 10.0).ok();
     }
 
+    /// Marks where `value` goes above `top`: a small triangle on the top edge at each off-scale stretch's
+    /// start, and the largest value written at the pane's top right. Returns whether any did.
+    fn off_scale(
+        &self,
+        history: &History,
+        a: Area,
+        span: (f64, f64),
+        top: f64,
+        value: impl Fn(&PlotSample) -> f64,
+    ) -> bool {
+        let ctx = &self.ctx;
+        let mut above = false;
+        let mut largest: f64 = 0.0;
+        ctx.set_fill_style_str(LIMIT_COLOUR);
+        for s in history.samples() {
+            let v = value(s);
+            let over = v > top;
+            if over {
+                largest = largest.max(v);
+                if !above {
+                    let x = a.x + (s.time - span.0) / WINDOW * a.w;
+                    ctx.begin_path();
+                    ctx.move_to(x - 4.0, a.y + 6.0);
+                    ctx.line_to(x + 4.0, a.y + 6.0);
+                    ctx.line_to(x, a.y);
+                    ctx.close_path();
+                    ctx.fill();
+                }
+            }
+            above = over;
+        }
+        if largest > 0.0 {
+            let text = format!("off scale, max {largest:.3e}");
+            let width = ctx.measure_text(&text).map_or(90.0, |m| m.width());
+            ctx.fill_text(&text, a.x + a.w - width - 2.0, a.y + 2.0).ok();
+        }
+        largest > 0.0
+    }
+
     /// Strokes one series (decimated to about one point per pixel column).
     fn series(
         &self,
@@ -167,7 +211,7 @@ impl Plots {
 
     fn torque_pane(&self, history: &History, a: Area, span: (f64, f64)) {
         let peak = Self::largest(history, |s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
-        let top = nice_top(peak.max(1.2));
+        let top = nice_top(peak.clamp(1.2, TORQUE_TOP_MAX));
         let labels: Vec<(String, &str)> = (0..6).map(|i| (format!("τ{}", i + 1), JOINT_COLOURS[i])).collect();
         let mut title: Vec<(&str, &str)> = vec![("|τ| / limit", TEXT_COLOUR)];
         title.extend(labels.iter().map(|(t, c)| (t.as_str(), *c)));
@@ -185,10 +229,15 @@ impl Plots {
         for (i, colour) in JOINT_COLOURS.iter().enumerate() {
             self.series(history, a, span, top, colour, |s| s.torque_ratio[i]);
         }
+        let off =
+            self.off_scale(history, a, span, top, |s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
+        self.canvas.set_attribute("data-torque-top", &format_axis(top)).ok();
+        self.canvas.set_attribute("data-torque-off-scale", if off { "true" } else { "false" }).ok();
     }
 
     fn distance_pane(&self, history: &History, a: Area, span: (f64, f64)) {
-        let top = nice_top(Self::largest(history, |s| s.position_error.max(s.orientation_error)).max(0.01));
+        let error = |s: &PlotSample| s.position_error.max(s.orientation_error);
+        let top = nice_top(Self::largest(history, error).clamp(0.01, DISTANCE_TOP_MAX));
         self.frame(
             a,
             &[
@@ -200,6 +249,7 @@ impl Plots {
         );
         self.series(history, a, span, top, POSITION_COLOUR, |s| s.position_error);
         self.series(history, a, span, top, ORIENTATION_COLOUR, |s| s.orientation_error);
+        self.off_scale(history, a, span, top, error);
     }
 
     fn sigma_pane(&self, history: &History, a: Area, span: (f64, f64)) {

@@ -1,5 +1,6 @@
-//! The status strip over the 3D view: mode, time, the three locks and the peak torque ratio, so that the
-//! verdict stays in sight while the panel is scrolled to the settings.
+//! The status strip over the 3D view: mode, time, the three locks and the peak torque ratio of each arm
+//! (the red A/B arm too, while it runs), so that the verdict stays in sight while the panel is scrolled to
+//! the settings.
 
 use super::{append, element, flag};
 use puma_core::lab::Lab;
@@ -38,8 +39,9 @@ impl Hud {
         Some(Self { line, chips, torque })
     }
 
-    /// Writes the status strip.
-    pub(super) fn show(&self, lab: &Lab, paused: bool) {
+    /// Writes the status strip: the verdict for the solid arm (`lab`) and, while A/B runs, for the red arm
+    /// (`comparison`), each named by the law it runs.
+    pub(super) fn show(&self, lab: &Lab, comparison: Option<&Lab>, paused: bool) {
         let Self { line, chips, torque } = self;
         let s = lab.state();
         line.set_text_content(Some(&format!(
@@ -52,17 +54,40 @@ impl Hud {
         for (chip, on) in chips.iter().zip(locks) {
             chip.set_attribute("data-active", flag(on)).ok();
         }
-        let over = s.torque_ratio_peak > 1.0;
-        let limited = lab.settings().torque_limit;
-        torque.set_attribute("data-over", flag(over && !limited)).ok();
-        torque.set_text_content(Some(&format!(
-            "peak |τ|/limit {:.2}{}",
+        let a = verdict(lab);
+        let (text, failing) = match comparison.map(verdict) {
+            None => (a.text, a.failing),
+            Some(b) => (format!("solid, {} · red, {}", a.text, b.text), a.failing || b.failing),
+        };
+        torque.set_attribute("data-over", flag(failing)).ok();
+        torque.set_text_content(Some(&text));
+    }
+}
+
+/// One arm's torque verdict: its line and whether it fails the basic test (over the limit unclamped).
+struct Verdict {
+    text: String,
+    failing: bool,
+}
+
+/// The torque verdict for `lab`: the law it runs, its peak |τ|/limit and whether that fails the basic
+/// test (over the limit with the limit switch off) or was clamped; a stopped lab says so.
+fn verdict(lab: &Lab) -> Verdict {
+    let s = lab.state();
+    let over = s.torque_ratio_peak > 1.0;
+    let limited = lab.settings().torque_limit;
+    let judged = match (over, limited) {
+        (true, false) => " · over the limit: the basic test fails",
+        (true, true) => " · clamped by the torque limit",
+        _ => "",
+    };
+    Verdict {
+        text: format!(
+            "{}: peak |τ|/limit {:.2}{judged}{}",
+            super::arm_law(lab),
             s.torque_ratio_peak,
-            match (over, limited) {
-                (true, false) => " · over the limit: the basic test fails",
-                (true, true) => " · clamped by the torque limit",
-                _ => "",
-            }
-        )));
+            if s.diverged { " · stopped" } else { "" }
+        ),
+        failing: over && !limited,
     }
 }

@@ -78,6 +78,27 @@ fn command_for_key(key: &str, speed: f64) -> Option<Intent> {
     })
 }
 
+/// Whether `target` keeps its keys: a field that takes text (a text or number input, a text area, a
+/// select, an editable element). A checkbox, a slider or a button does not: after a click the shortcuts
+/// still work.
+fn is_text_field(target: Option<web_sys::EventTarget>) -> bool {
+    let Some(element) = target.and_then(|t| t.dyn_into::<Element>().ok()) else { return false };
+    match element.tag_name().as_str() {
+        "INPUT" => {
+            let kind = element.get_attribute("type").unwrap_or_default().to_ascii_lowercase();
+            !matches!(
+                kind.as_str(),
+                "checkbox" | "radio" | "range" | "button" | "submit" | "reset" | "color" | "file" | "image"
+            )
+        }
+        "TEXTAREA" | "SELECT" => true,
+        _ => {
+            element.has_attribute("contenteditable")
+                || element.closest("[contenteditable]").ok().flatten().is_some()
+        }
+    }
+}
+
 /// The help overlay and the speed the + and − keys step from.
 pub(super) struct Keyboard {
     help: Option<Element>,
@@ -85,7 +106,7 @@ pub(super) struct Keyboard {
 }
 
 impl Keyboard {
-    /// The keyboard shortcuts (on the document, ignored while typing in a field or with a modifier held)
+    /// The keyboard shortcuts (on the document, ignored while typing in a text field or with a modifier held)
     /// and the help overlay that lists them.
     pub(super) fn new(d: &Document, events: &mut Events) -> Self {
         let speed = Rc::new(Cell::new(1.0));
@@ -134,16 +155,20 @@ impl Keyboard {
             if e.ctrl_key() || e.meta_key() || e.alt_key() || (e.repeat() && e.key() != ".") {
                 return None;
             }
-            let typing = e.target().and_then(|t| t.dyn_into::<Element>().ok()).is_some_and(|t| {
-                matches!(t.tag_name().as_str(), "INPUT" | "TEXTAREA" | "SELECT")
-                    || t.has_attribute("contenteditable")
-            });
-            if typing {
+            if is_text_field(e.target()) {
                 return None;
             }
             let command = command_for_key(&e.key(), key_speed.get())?;
             e.prevent_default();
             Some(command)
+        });
+        // Space on a focused checkbox or button would tick or press it on key-up, on top of pausing.
+        events.listen(&document, "keyup", |e| {
+            let e: &web_sys::KeyboardEvent = e.dyn_ref()?;
+            if e.key() == " " && !is_text_field(e.target()) {
+                e.prevent_default();
+            }
+            None
         });
         Self { help: Some(help), speed }
     }

@@ -58,17 +58,32 @@ impl Scenarios {
         }
     }
 
-    /// The line comparing B (handling off) with A: peak torque ratio and distance to the goal.
+    /// The line comparing the red arm (B, always handling off) with the solid one (A, handling as its
+    /// settings say): for each the law it runs, its peak torque ratio and distance to the goal, and
+    /// whether it stopped. With handling unticked both arms run the same law, and the line says so.
     pub(super) fn show_comparison(&self, a: &Lab, b: Option<&Lab>) {
         let Some(b) = b else { return };
-        let distance = |lab: &Lab| (lab.state().pose.position - lab.goal().position).norm();
+        let arm = |lab: &Lab| {
+            let s = lab.state();
+            format!(
+                "{}: peak torque ratio {:.2}, {:.3} m from the goal{}",
+                super::arm_law(lab),
+                s.torque_ratio_peak,
+                (s.pose.position - lab.goal().position).norm(),
+                if s.diverged { " (stopped: diverged)" } else { "" },
+            )
+        };
+        let same = a.settings().singularity_handling == b.settings().singularity_handling;
         self.readout.set_text_content(Some(&format!(
-            "handling on (solid): peak torque ratio {:.2}, {:.3} m from the goal · handling off (red): {:.2}, {:.3} m{}",
-            a.state().torque_ratio_peak,
-            distance(a),
-            b.state().torque_ratio_peak,
-            distance(b),
-            if b.state().diverged { " (diverged)" } else { "" },
+            "solid arm, {} · red arm, {}{}",
+            arm(a),
+            arm(b),
+            if same {
+                " · both arms run without handling: tick Singularity handling to compare the two laws"
+            } else {
+                ""
+            },
         )));
+        self.readout.set_attribute("data-same-law", super::flag(same)).ok();
     }
 }
