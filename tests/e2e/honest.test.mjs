@@ -105,12 +105,12 @@ test('with handling unticked the A/B line and the status strip say both arms run
     assert.doesNotMatch(line, /handling on/, line);
     assert.match(line, /both arms run without handling/, line);
     const strip = await page.textContent('.hud-torque');
-    assert.match(strip, /solid, handling off: peak \|τ\|\/limit [\d.]+.* · red, handling off: peak \|τ\|\/limit [\d.]+/, strip);
+    assert.match(strip, /solid, handling off: peak \|τ\|\/limit [\d.]+.*\nred, handling off: peak \|τ\|\/limit [\d.]+/, strip);
     await screenshot(page, 'honest-ab-handling-off');
     // With handling ticked the solid arm is named for it.
     await page.check('[data-setting="singularityHandling"]');
     await page.waitForFunction(() => /solid arm, handling on: .* · red arm, handling off: /.test(document.querySelector('#comparison-readout').textContent));
-    await page.waitForFunction(() => /solid, handling on: .* · red, handling off: /.test(document.querySelector('.hud-torque').textContent));
+    await page.waitForFunction(() => /solid, handling on: .*\nred, handling off: /.test(document.querySelector('.hud-torque').textContent));
     // The link keeps A/B, and a reload restores it.
     await page.waitForFunction(() => location.hash.includes('ab=1'));
     await page.reload();
@@ -130,13 +130,11 @@ test('one torque spike does not rescale the torque plot: the scale is capped and
     await frames(page);
     await frames(page);
     assert.equal(await page.getAttribute('#plots', 'data-torque-off-scale'), 'false');
-    // Handling on for a while (ratios below 1), then a spike: the njgoto law without the rotor inertia
-    // diverges within milliseconds, demanding far more than the limits.
-    await page.click('[data-preset="ready-all-three"]');
-    await page.waitForFunction(() => window.lab.state().time > 1, null, { timeout: 30_000 });
     assert.equal(await page.getAttribute('#plots', 'data-torque-top'), '2', 'the scale before the spike');
-    await page.evaluate(() => { window.lab.setSettings({ rotorInertia: false }); window.lab.setMode('njgoto'); });
-    await page.waitForFunction(() => window.lab.state().diverged, null, { timeout: 20_000 });
+    // The plain law on the approach past the head diverges, demanding thousands of times the limits.
+    await page.click('[data-preset="approach-past-head"]');
+    await page.evaluate(() => window.lab.setSettings({ singularityHandling: false }));
+    await page.waitForFunction(() => window.lab.state().diverged, null, { timeout: 30_000 });
     await page.waitForFunction(() => document.querySelector('#plots').dataset.torqueOffScale === 'true', null, { timeout: 5000 });
     const peak = (await state(page)).torqueRatioPeak;
     const top = Number(await page.getAttribute('#plots', 'data-torque-top'));

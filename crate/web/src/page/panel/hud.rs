@@ -54,10 +54,16 @@ impl Hud {
         for (chip, on) in chips.iter().zip(locks) {
             chip.set_attribute("data-active", flag(on)).ok();
         }
-        let a = verdict(lab);
-        let (text, failing) = match comparison.map(verdict) {
-            None => (a.text, a.failing),
-            Some(b) => (format!("solid, {} · red, {}", a.text, b.text), a.failing || b.failing),
+        let (text, failing) = match comparison {
+            None => {
+                let a = verdict(lab, false);
+                (a.text, a.failing)
+            }
+            // One line per arm, shorter, so that the strip stays small over the view.
+            Some(b) => {
+                let (a, b) = (verdict(lab, true), verdict(b, true));
+                (format!("solid, {}\nred, {}", a.text, b.text), a.failing || b.failing)
+            }
         };
         torque.set_attribute("data-over", flag(failing)).ok();
         torque.set_text_content(Some(&text));
@@ -71,14 +77,17 @@ struct Verdict {
 }
 
 /// The torque verdict for `lab`: the law it runs, its peak |τ|/limit and whether that fails the basic
-/// test (over the limit with the limit switch off) or was clamped; a stopped lab says so.
-fn verdict(lab: &Lab) -> Verdict {
+/// test (over the limit with the limit switch off) or was clamped; a stopped lab says so. `short` for the
+/// two lines of A/B.
+fn verdict(lab: &Lab, short: bool) -> Verdict {
     let s = lab.state();
     let over = s.torque_ratio_peak > 1.0;
     let limited = lab.settings().torque_limit;
-    let judged = match (over, limited) {
-        (true, false) => " · over the limit: the basic test fails",
-        (true, true) => " · clamped by the torque limit",
+    let judged = match (over, limited, short) {
+        (true, false, false) => " · over the limit: the basic test fails",
+        (true, false, true) => " · over the limit: fails",
+        (true, true, false) => " · clamped by the torque limit",
+        (true, true, true) => " · clamped",
         _ => "",
     };
     Verdict {
