@@ -175,3 +175,16 @@ fn b_follows_a_and_restarts_with_every_reset() {
     s.apply(Command::Compare(None)).unwrap();
     assert!(s.comparison().is_none());
 }
+
+#[dual_test]
+fn a_link_restores_the_comparison_on_or_off() {
+    let mut s = session();
+    let (with, _) = puma_core::share::decode("preset=ready-all-three&ab=1");
+    s.apply(Command::Restore(Box::new(with))).unwrap();
+    let b = s.comparison().expect("the link's ab=1 starts the comparison");
+    assert_eq!(b.sim_state().q, s.lab().sim_state().q, "from the restored start");
+    assert!(!b.settings().singularity_handling);
+    let (without, _) = puma_core::share::decode("preset=ready-all-three");
+    s.apply(Command::Restore(Box::new(without))).unwrap();
+    assert!(s.comparison().is_none(), "a link without ab stops it");
+}

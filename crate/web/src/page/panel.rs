@@ -38,7 +38,7 @@ pub enum Intent {
     Preset(&'static str),
     /// One joint of the joint goal [rad].
     JointGoal(usize, f64),
-    /// One entry of the typed goal (x, y, z [m], roll, pitch, yaw [°], by index), as typed.
+    /// One entry of the typed goal (x, y, z \[m\], roll, pitch, yaw \[°\], by index), as typed.
     Goal(usize, String),
     Reset,
     TogglePause,

@@ -23,7 +23,7 @@ const PANES: usize = 3;
 /// Space for a pane's title above its plot area, and on the left for the axis labels [CSS px].
 const TITLE: f64 = 14.0;
 const LEFT: f64 = 34.0;
-/// The largest axis maxima: the torque pane's (|τ|/limit) and the distance pane's ([m] and [rad]). One
+/// The largest axis maxima: the torque pane's (|τ|/limit) and the distance pane's (\[m\] and \[rad\]). One
 /// spike (a divergence demands 10⁸ times the limit) would otherwise rescale the pane and flatten the rest;
 /// above the cap a value is drawn at the top edge with an off-scale mark.
 const TORQUE_TOP_MAX: f64 = 5.0;
