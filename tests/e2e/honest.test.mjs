@@ -105,7 +105,7 @@ test('with handling unticked the A/B line and the status strip say both arms run
     assert.doesNotMatch(line, /handling on/, line);
     assert.match(line, /both arms run without handling/, line);
     const strip = await page.textContent('.hud-torque');
-    assert.match(strip, /solid, handling off: peak \|τ\|\/limit [\d.]+.*\nred, handling off: peak \|τ\|\/limit [\d.]+/, strip);
+    assert.match(strip, /solid, handling off: \|τ\|\/limit [\d.]+.*\nred, handling off: \|τ\|\/limit [\d.]+/, strip);
     await screenshot(page, 'honest-ab-handling-off');
     // With handling ticked the solid arm is named for it.
     await page.check('[data-setting="singularityHandling"]');

@@ -85,15 +85,16 @@ fn verdict(lab: &Lab, short: bool) -> Verdict {
     let limited = lab.settings().torque_limit;
     let judged = match (over, limited, short) {
         (true, false, false) => " · over the limit: the basic test fails",
-        (true, false, true) => " · over the limit: fails",
+        (true, false, true) => " · over the limit",
         (true, true, false) => " · clamped by the torque limit",
         (true, true, true) => " · clamped",
         _ => "",
     };
     Verdict {
         text: format!(
-            "{}: peak |τ|/limit {:.2}{judged}{}",
+            "{}: {}|τ|/limit {:.2}{judged}{}",
             super::arm_law(lab),
+            if short { "" } else { "peak " },
             s.torque_ratio_peak,
             if s.diverged { " · stopped" } else { "" }
         ),

@@ -95,7 +95,10 @@ impl Readouts {
                 hold.saturating_sub(1)
             };
             bar.set_attribute("data-over", flag(*hold > 0)).ok();
-            value.set_text_content(Some(&format!("{:+.1}", peak[i])));
+            // A diverging law asks for 10⁵ N·m and more: in powers of ten then, so the column stays narrow.
+            let text =
+                if peak[i].abs() < 1e4 { format!("{:+.1}", peak[i]) } else { format!("{:+.1e}", peak[i]) };
+            value.set_text_content(Some(&text));
         }
     }
 }
