@@ -146,6 +146,8 @@ test('setPush pulls a floating arm towards the target; null lets go', () => {
 
 test('state().singularityWeights reports how much of each lock the law applies (0..1)', () => {
   const l = new Lab();
+  assert.deepEqual(l.state().singularityWeights, { head: 0, elbow: 0, wrist: 0 }, 'jhold does not use OpDynamics');
+  l.setMode('goto');
   const w = l.state().singularityWeights;
   assert.deepEqual(Object.keys(w).sort(), ['elbow', 'head', 'wrist']);
   assert.equal(w.wrist, 1, 'the ready pose is inside the wrist bound');

@@ -380,6 +380,7 @@ fn the_reported_weights_are_what_the_law_applies() {
     let weights = |settings: Settings| {
         let mut lab = Lab::new(settings).unwrap();
         lab.reset(Some(q)).unwrap();
+        lab.set_mode(Mode::Goto);
         lab.state().singularity_weights
     };
     let blended = weights(Settings::default());
@@ -390,6 +391,10 @@ fn the_reported_weights_are_what_the_law_applies() {
     assert_eq!((switching.head, switching.elbow, switching.wrist), (0.0, 0.0, 1.0), "switching: the flags");
     let off = weights(Settings { singularity_handling: false, ..Settings::default() });
     assert_eq!((off.head, off.elbow, off.wrist), (0.0, 0.0, 0.0), "handling off applies none");
+    let mut joint_mode = Lab::new(Settings::default()).unwrap();
+    joint_mode.reset(Some(q)).unwrap();
+    let w = joint_mode.state().singularity_weights;
+    assert_eq!((w.head, w.elbow, w.wrist), (0.0, 0.0, 0.0), "jhold does not go through OpDynamics");
 }
 
 #[dual_test]

@@ -88,6 +88,12 @@ impl Mode {
         matches!(self, Mode::NGoto | Mode::Goto | Mode::Track)
     }
 
+    /// Whether the mode's torque goes through OpDynamics (`hold`, `goto`, `track`), where singularity
+    /// handling applies.
+    pub fn uses_op_dynamics(self) -> bool {
+        matches!(self, Mode::Hold | Mode::Goto | Mode::Track)
+    }
+
     /// All names, comma-separated, for error messages.
     pub fn names() -> String {
         Mode::ALL.map(Mode::name).join(", ")
