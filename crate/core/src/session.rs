@@ -114,6 +114,42 @@ pub struct Session {
     resets: u64,
     /// Each joint's peak torque demand over the last `advance`'s ticks [N·m].
     peak: Joints,
+    /// The laws the lab ran ticks under since the last reset, so that the page can say which law(s) the
+    /// lab's peak torque ratio (kept since the reset) came from.
+    laws: LawsRun,
+}
+
+/// The control laws (the singularity handling and blend switches) a lab ran ticks under since its last
+/// reset.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LawsRun {
+    /// Ticks ran with handling on and the blend on.
+    pub handling_blended: bool,
+    /// Ticks ran with handling on and the blend off (the locks switch hard).
+    pub handling_unblended: bool,
+    /// Ticks ran with handling off.
+    pub no_handling: bool,
+}
+
+impl LawsRun {
+    /// Records that ticks ran under `settings`' law.
+    fn ran(&mut self, settings: &Settings) {
+        match (settings.singularity_handling, settings.singularity_blend) {
+            (false, _) => self.no_handling = true,
+            (true, true) => self.handling_blended = true,
+            (true, false) => self.handling_unblended = true,
+        }
+    }
+
+    /// Whether ticks ran under more than one law.
+    pub fn mixed(&self) -> bool {
+        [self.handling_blended, self.handling_unblended, self.no_handling].iter().filter(|&&b| b).count() > 1
+    }
+
+    /// Whether no tick ran since the reset.
+    pub fn none(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 impl Session {
@@ -127,6 +163,7 @@ impl Session {
             clock: Clock::default(),
             resets: 0,
             peak: Joints::zeros(),
+            laws: LawsRun::default(),
         }
     }
 
@@ -188,6 +225,11 @@ impl Session {
         &self.peak
     }
 
+    /// The laws the lab ran ticks under since its last reset (those that produced its peak torque ratio).
+    pub fn laws_run(&self) -> LawsRun {
+        self.laws
+    }
+
     /// Applies `command`; an invalid one (a goal out of reach, a speed out of range, an unknown preset...)
     /// is refused with the error and changes nothing.
     pub fn apply(&mut self, command: Command) -> Result<(), InputError> {
@@ -215,6 +257,9 @@ impl Session {
             Command::Pause(paused) => self.clock.paused = paused.unwrap_or(!self.clock.paused),
             Command::Step => {
                 let ran = lab.step(1)?;
+                if ran > 0 {
+                    self.laws.ran(lab.settings());
+                }
                 if let Some(b) = self.comparison.as_mut() {
                     b.follow(lab);
                     b.step(ran);
@@ -237,6 +282,7 @@ impl Session {
     /// Restarts what follows the lab's motion: the trail, the history and the comparison.
     fn after_reset(&mut self) {
         self.resets += 1;
+        self.laws = LawsRun::default();
         self.trail.clear();
         self.history.clear();
         if self.comparison.is_some() {
@@ -261,6 +307,7 @@ impl Session {
                 break;
             }
             ran += 1;
+            self.laws.ran(self.lab.settings());
             peak = peak.zip_map(self.lab.tau_commanded(), |p, t| if t.abs() > p.abs() { t } else { p });
         }
         if ran == 0 {

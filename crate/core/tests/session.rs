@@ -188,3 +188,27 @@ fn a_link_restores_the_comparison_on_or_off() {
     s.apply(Command::Restore(Box::new(without))).unwrap();
     assert!(s.comparison().is_none(), "a link without ab stops it");
 }
+
+#[dual_test]
+fn the_laws_run_since_the_last_reset_are_kept_for_the_peak() {
+    let mut s = session();
+    assert!(s.laws_run().none(), "nothing ran yet");
+    run(&mut s, 3, 0.01);
+    let laws = s.laws_run();
+    assert!(laws.handling_blended && !laws.no_handling && !laws.mixed(), "{laws:?}");
+    // Switching handling off mid-run: the peak since the reset now comes from both laws.
+    let mut off = *s.lab().settings();
+    off.singularity_handling = false;
+    s.apply(Command::SetSettings(Box::new(off))).unwrap();
+    assert!(!s.laws_run().mixed(), "a switch alone runs no tick");
+    run(&mut s, 3, 0.01);
+    assert!(s.laws_run().mixed() && s.laws_run().no_handling, "{:?}", s.laws_run());
+    // A reset clears them (as it clears the lab's peak); a single step counts.
+    s.apply(Command::Reset(None)).unwrap();
+    assert!(s.laws_run().none());
+    s.apply(Command::Step).unwrap();
+    let laws = s.laws_run();
+    assert!(laws.no_handling && !laws.mixed(), "{laws:?}");
+    s.reset_outside();
+    assert!(s.laws_run().none(), "a reset from outside clears them too");
+}
