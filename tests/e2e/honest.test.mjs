@@ -107,9 +107,12 @@ test('with handling unticked the A/B line and the status strip say both arms run
     const strip = await page.textContent('.hud-torque');
     assert.match(strip, /solid, handling off: \|τ\|\/limit [\d.]+.*\nred, handling off: \|τ\|\/limit [\d.]+/, strip);
     await screenshot(page, 'honest-ab-handling-off');
-    // With handling ticked the solid arm is named for it.
+    // With handling ticked the solid arm is named for it (in the status strip, once a reset cleared the
+    // peak the plain law produced: until then the strip says the peak came from both laws).
     await page.check('[data-setting="singularityHandling"]');
     await page.waitForFunction(() => /solid arm, handling on: .* · red arm, handling off: /.test(document.querySelector('#comparison-readout').textContent));
+    await page.waitForFunction(() => /solid, since reset, under handling (on and off|off \(now handling on\)): .*\nred, handling off: /.test(document.querySelector('.hud-torque').textContent));
+    await page.click('[data-action="reset"]');
     await page.waitForFunction(() => /solid, handling on: .*\nred, handling off: /.test(document.querySelector('.hud-torque').textContent));
     // The link keeps A/B, and a reload restores it.
     await page.waitForFunction(() => location.hash.includes('ab=1'));

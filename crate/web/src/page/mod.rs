@@ -204,7 +204,7 @@ impl View {
                 }
                 Some(Emitted::Goal(goal)) => {
                     let result = self.session.apply(Command::SetGoal(goal)).map_err(|e| e.to_string());
-                    panel.goal_applied(result);
+                    panel.goal_applied(result, self.session.lab().goal());
                 }
                 Some(Emitted::ResetView) => self.camera = OrbitCamera::default(),
                 None => {}

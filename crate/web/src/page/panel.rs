@@ -278,7 +278,12 @@ impl Panel {
                     Emitted::Goal(goal::pose_of(entries))
                 }
                 _ => {
-                    self.goal.applied(Err(format!("'{text}' is not a number")));
+                    let reason = if text.trim().is_empty() {
+                        format!("{} is empty: type a number", goal::name(i))
+                    } else {
+                        format!("'{text}' is not a number")
+                    };
+                    self.goal.applied(Err(reason), lab.goal());
                     return None;
                 }
             },
@@ -315,9 +320,10 @@ impl Panel {
         self.settings.show(&self.document, now);
     }
 
-    /// Shows how a typed goal fared: the refusal's reason under the fields (cleared when accepted).
-    pub fn goal_applied(&mut self, result: Result<(), String>) {
-        self.goal.applied(result);
+    /// Shows how a typed goal fared: the refusal's reason under the fields (cleared when accepted), and
+    /// after a refusal the goal the lab `kept` back in the fields.
+    pub fn goal_applied(&mut self, result: Result<(), String>, kept: &puma_core::control::Pose) {
+        self.goal.applied(result, kept);
     }
 
     /// Shows the session's state: every frame the mode buttons, the lock lights and the run controls (each
@@ -333,6 +339,7 @@ impl Panel {
         self.run.show(session.paused(), session.speed());
         self.keys.set_speed(session.speed());
         self.scenarios.show_comparing(session.comparison().is_some());
+        self.scenarios.show_loaded(lab.preset());
         let frame_peak = session.peak();
         self.pending_peak =
             self.pending_peak.zip_map(frame_peak, |p, t| if t.abs() > p.abs() { t } else { p });
@@ -351,7 +358,7 @@ impl Panel {
                 let peak = std::mem::replace(&mut self.pending_peak, Joints::zeros());
                 self.readouts.show_bars(lab, &peak);
                 if let Some(hud) = &self.hud {
-                    hud.show(lab, session.comparison(), session.paused());
+                    hud.show(session);
                 }
             }
             2 => {

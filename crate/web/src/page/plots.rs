@@ -131,15 +131,17 @@ impl Plots {
     }
 
     /// Marks where `value` goes above `top`: a small triangle on the top edge at each off-scale stretch's
-    /// start, and the largest value written at the pane's top right. Returns whether any did.
+    /// start, and the largest value written at the pane's top right (followed by `unit`). Returns the note
+    /// written, if any went above.
     fn off_scale(
         &self,
         history: &History,
         a: Area,
         span: (f64, f64),
         top: f64,
+        unit: &str,
         value: impl Fn(&PlotSample) -> f64,
-    ) -> bool {
+    ) -> Option<String> {
         let ctx = &self.ctx;
         let mut above = false;
         let mut largest: f64 = 0.0;
@@ -161,12 +163,13 @@ impl Plots {
             }
             above = over;
         }
-        if largest > 0.0 {
-            let text = format!("off scale, max {largest:.3e}");
-            let width = ctx.measure_text(&text).map_or(90.0, |m| m.width());
-            ctx.fill_text(&text, a.x + a.w - width - 2.0, a.y + 2.0).ok();
+        if largest <= 0.0 {
+            return None;
         }
-        largest > 0.0
+        let text = format!("off scale, max {}{unit}", format_off_scale(largest));
+        let width = ctx.measure_text(&text).map_or(90.0, |m| m.width());
+        ctx.fill_text(&text, a.x + a.w - width - 2.0, a.y + 2.0).ok();
+        Some(text)
     }
 
     /// Strokes one series (decimated to about one point per pixel column).
@@ -229,10 +232,13 @@ impl Plots {
         for (i, colour) in JOINT_COLOURS.iter().enumerate() {
             self.series(history, a, span, top, colour, |s| s.torque_ratio[i]);
         }
-        let off =
-            self.off_scale(history, a, span, top, |s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
+        let note = self
+            .off_scale(history, a, span, top, "×", |s| s.torque_ratio.iter().copied().fold(0.0, f64::max));
         self.canvas.set_attribute("data-torque-top", &format_axis(top)).ok();
-        self.canvas.set_attribute("data-torque-off-scale", if off { "true" } else { "false" }).ok();
+        self.canvas
+            .set_attribute("data-torque-off-scale", if note.is_some() { "true" } else { "false" })
+            .ok();
+        self.canvas.set_attribute("data-torque-off-scale-note", note.as_deref().unwrap_or("")).ok();
     }
 
     fn distance_pane(&self, history: &History, a: Area, span: (f64, f64)) {
@@ -249,7 +255,7 @@ impl Plots {
         );
         self.series(history, a, span, top, POSITION_COLOUR, |s| s.position_error);
         self.series(history, a, span, top, ORIENTATION_COLOUR, |s| s.orientation_error);
-        self.off_scale(history, a, span, top, error);
+        self.off_scale(history, a, span, top, "", error);
     }
 
     fn sigma_pane(&self, history: &History, a: Area, span: (f64, f64)) {
@@ -283,6 +289,18 @@ impl Plots {
 fn nice_top(x: f64) -> f64 {
     let p = 10f64.powf(x.log10().floor());
     [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * p).find(|t| *t >= x * 0.999_999).unwrap_or(10.0 * p)
+}
+
+/// An off-scale maximum as short text: plain below 10⁴ (two decimals below 100, whole above: "8.71",
+/// "1531"), a short exponent above ("2.9e4").
+fn format_off_scale(x: f64) -> String {
+    if x < 100.0 {
+        format!("{x:.2}")
+    } else if x < 1e4 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.1e}")
+    }
 }
 
 /// An axis maximum as short text (`nice_top`'s values, without binary noise).

@@ -75,6 +75,14 @@ impl GoalForm {
                 let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
                 Some(Intent::Goal(i, input.value()))
             });
+            // Enter on an emptied field fires no `change` (a number field's value stays "" either way), so
+            // that Enter is taken too: the empty field is refused with a message rather than left blank.
+            events.listen(&input, "keydown", move |e| {
+                let key: &web_sys::KeyboardEvent = e.dyn_ref()?;
+                let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
+                (key.key() == "Enter" && input.value().trim().is_empty())
+                    .then(|| Intent::Goal(i, String::new()))
+            });
             inputs.push(input);
             now.push(cell);
         }
@@ -112,12 +120,15 @@ impl GoalForm {
         }
     }
 
-    /// Shows why a typed goal was refused (cleared when accepted); after a refusal the fields show the
-    /// goal the lab kept.
-    pub(super) fn applied(&mut self, result: Result<(), String>) {
+    /// Shows why a typed goal was refused (cleared when accepted); after a refusal every field, the one
+    /// typed in too, shows the goal the lab `kept` again (the reason stays shown).
+    pub(super) fn applied(&mut self, result: Result<(), String>, kept: &Pose) {
         self.reason.set_text_content(Some(result.as_ref().err().map_or("", String::as_str)));
         if result.is_err() {
-            self.shown = None;
+            for (input, value) in self.inputs.iter().zip(entries(kept)) {
+                input.set_value(&format_entry(value));
+            }
+            self.shown = Some(*kept);
         }
     }
 }
@@ -126,4 +137,9 @@ impl GoalForm {
 fn format_entry(x: f64) -> String {
     let r = (x * 1000.0).round() / 1000.0;
     if r == 0.0 { "0".into() } else { format!("{r}") }
+}
+
+/// The name of entry `i` (x, y, z, roll, pitch, yaw), as a refusal names it.
+pub(super) fn name(i: usize) -> &'static str {
+    AXES.get(i).map_or("goal", |a| a.1)
 }

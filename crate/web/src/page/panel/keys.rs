@@ -139,7 +139,9 @@ impl Keyboard {
         let close = element(d, "button", "", "Close");
         close.set_attribute("type", "button").ok();
         close.set_attribute("data-action", "close-help").ok();
-        append(&help, &close);
+        let footer = element(d, "div", "help-close", "");
+        append(&footer, &close);
+        append(&help, &footer);
         events.listen(&close, "click", |_| Some(Intent::Help(Some(false))));
         body.append_child(&help).ok();
         if let Some(button) = d.get_element_by_id("help-button") {

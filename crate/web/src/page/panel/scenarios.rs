@@ -6,25 +6,31 @@ use puma_core::lab::Lab;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, Element, HtmlInputElement};
 
-/// The A/B checkbox, the comparison line and whether the checkbox last showed the comparison on.
+/// The preset buttons, the A/B checkbox, the comparison line, whether the checkbox last showed the
+/// comparison on and which preset the buttons last showed loaded (`None` before the first frame).
 pub(super) struct Scenarios {
+    buttons: Vec<(&'static str, Element)>,
     compare: HtmlInputElement,
     readout: Element,
     shown: bool,
+    loaded: Option<Option<&'static str>>,
 }
 
 impl Scenarios {
     pub(super) fn new(d: &Document, root: &Element, events: &mut Events) -> Self {
         let presets = section(d, root, "Scenarios");
         let grid = element(d, "div", "grid", "");
+        let mut buttons = Vec::new();
         for preset in puma_core::presets::presets() {
             let b = element(d, "button", "preset", preset.name);
             b.set_attribute("data-preset", preset.name).ok();
             b.set_attribute("title", preset.description).ok();
             b.set_attribute("type", "button").ok();
+            b.set_attribute("aria-pressed", "false").ok();
             append(&grid, &b);
             let name = preset.name;
             events.listen(&b, "click", move |_| Some(Intent::Preset(name)));
+            buttons.push((name, b));
         }
         append(&presets, &grid);
         let wrapper = element(d, "label", "flag", "");
@@ -44,7 +50,18 @@ impl Scenarios {
         let readout = element(d, "div", "measures", "");
         readout.set_id("comparison-readout");
         append(&presets, &readout);
-        Self { compare, readout, shown: false }
+        Self { buttons, compare, readout, shown: false, loaded: None }
+    }
+
+    /// Marks the button of the preset the lab was last loaded from (`aria-pressed`; none after a reset),
+    /// when it changed.
+    pub(super) fn show_loaded(&mut self, preset: Option<&'static str>) {
+        if self.loaded != Some(preset) {
+            for (name, button) in &self.buttons {
+                button.set_attribute("aria-pressed", super::flag(Some(*name) == preset)).ok();
+            }
+            self.loaded = Some(preset);
+        }
     }
 
     /// Shows whether the A/B comparison is on (the key and the checkbox both switch it), when it changed.
