@@ -36,7 +36,7 @@ pub enum Intent {
     /// A boolean setting.
     Flag(&'static Field, bool),
     Preset(&'static str),
-    /// One joint of the joint goal [rad].
+    /// One joint of the joint goal \[rad\].
     JointGoal(usize, f64),
     /// One entry of the typed goal (x, y, z \[m\], roll, pitch, yaw \[°\], by index), as typed.
     Goal(usize, String),

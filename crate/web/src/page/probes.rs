@@ -98,7 +98,7 @@ impl View {
         .into()
     }
 
-    /// The camera's distance from its target [m] (zoom), for tests and tools.
+    /// The camera's distance from its target \[m\] (zoom), for tests and tools.
     #[wasm_bindgen(getter, js_name = cameraDistance)]
     pub fn camera_distance(&self) -> f64 {
         self.camera.distance
