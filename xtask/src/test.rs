@@ -134,6 +134,9 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
     let wasm = "wasm32-unknown-unknown";
     let mut doc = cargo(&["doc", "--workspace", "--no-deps"]);
     doc.env("RUSTDOCFLAGS", "-D warnings");
+    // The page and the renderer exist only on wasm32: document the web crate there too.
+    let mut doc_wasm = cargo(&["doc", "-p", "puma-lab", "--no-deps", "--target", "wasm32-unknown-unknown"]);
+    doc_wasm.env("RUSTDOCFLAGS", "-D warnings");
     let mut scenarios = Command::new(xtask);
     scenarios.args(["scenarios", "--check"]);
     let mut build = Command::new(xtask);
@@ -168,6 +171,12 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
             ]),
         ),
         step("cargo doc (warnings denied)", Counts::Check, &[], doc),
+        step(
+            "cargo doc of the page and renderer (wasm32, warnings denied)",
+            Counts::Check,
+            &[Need::WasmTarget],
+            doc_wasm,
+        ),
         step("native tests (cargo test)", Counts::Cargo, &[], cargo(&["test", "--workspace"])),
         step(
             "README's scenario table is current (cargo xtask scenarios --check)",
