@@ -8,7 +8,7 @@ use common::dual_test;
 
 use puma_core::control::modes::Mode;
 use puma_core::control::orientation::orientation_error;
-use puma_core::{Joints, Kinematics, Lab, Settings};
+use puma_core::{Joints, Kinematics, Lab, Settings, Vec3};
 
 /// A configuration well away from every singularity (the model document's sample).
 fn start() -> Joints {
@@ -148,4 +148,35 @@ fn mode_switches_never_jump() {
         );
     }
     assert!(worst < 1.0, "worst |q̈| at a switch {:.0} % of its bound", worst * 100.0);
+}
+
+#[dual_test]
+fn a_tiny_derivative_gain_gives_no_nan() {
+    // kv = 1e-310 is inside the range [0, 200]; kp/kv overflows to ∞, and ∞ · 0 at zero error is NaN.
+    // The gotos must treat that as "no motion wanted" (and ±∞ as the speed limit), never as NaN torque.
+    for (mode, settings) in [
+        ("jgoto", Settings { kv_joint: Joints::repeat(1e-310), ..Settings::default() }),
+        ("njgoto", Settings { kv_joint: Joints::repeat(1e-310), ..Settings::default() }),
+        ("goto", Settings { kv_op: nalgebra::Vector6::repeat(1e-310), ..Settings::default() }),
+        ("ngoto", Settings { kv_op: nalgebra::Vector6::repeat(1e-310), ..Settings::default() }),
+    ] {
+        let mut lab = Lab::new(settings).unwrap();
+        lab.reset(Some(Joints::new(0.3, -0.8, 0.9, 0.5, -0.7, 0.2))).unwrap();
+        lab.set_mode(Mode::from_name(mode).unwrap());
+        lab.step(10).unwrap();
+        let s = lab.state();
+        assert!(!s.diverged, "{mode} at zero error with kv = 1e-310: {}", s.message);
+        assert!(s.tau_commanded.iter().all(|t| t.is_finite()), "{mode}: τ = {:?}", s.tau_commanded);
+        // And with an error to go: the desired speed is the limit, still finite.
+        let goal = s.pose.position + Vec3::new(0.05, 0.0, 0.0);
+        lab.set_goal(goal, None).unwrap();
+        lab.set_joint_goal(s.q + Joints::repeat(0.1)).unwrap();
+        lab.step(10).unwrap();
+        let s = lab.state();
+        assert!(
+            s.tau_commanded.iter().all(|t| t.is_finite()),
+            "{mode} with an error: τ = {:?}",
+            s.tau_commanded
+        );
+    }
 }

@@ -18,8 +18,14 @@ pub fn joint_pd(q: &Joints, dq: &Joints, q_goal: &Joints, gains: &JointGains) ->
 pub fn joint_velocity_saturated(dq: &Joints, delta: &Joints, gains: &JointGains) -> Joints {
     Joints::from_fn(|i, _| {
         let (kp, kv, limit) = (gains.kp[i], gains.kv[i], gains.dq_max[i]);
-        if kv > 0.0 { -kv * (dq[i] - (kp / kv * delta[i]).clamp(-limit, limit)) } else { 0.0 }
+        if kv > 0.0 { -kv * (dq[i] - finite_rate(kp / kv * delta[i]).clamp(-limit, limit)) } else { 0.0 }
     })
+}
+
+/// A desired rate (kp/kv) · error that stays usable when kv is tiny: kp/kv may overflow to ∞, and ∞ · 0
+/// at zero error is NaN, which means no motion is wanted (0); ±∞ is then clipped to the limit.
+fn finite_rate(rate: f64) -> f64 {
+    if rate.is_nan() { 0.0 } else { rate }
 }
 
 /// The joint goto command: velocity-saturated toward the joint goal.
@@ -45,16 +51,20 @@ pub fn op_pd(error: &Vector6<f64>, twist: &Vector6<f64>, gains: &OpGains) -> Vec
     gains.kp.component_mul(error) - gains.kv.component_mul(twist)
 }
 
-/// Clips a vector's length to `limit`.
+/// Clips a vector's length to `limit`; one with infinite entries (from a tiny kv) points along them.
 fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
     let n = v.norm();
+    if n.is_infinite() {
+        let along = v.map(|x| if x.is_infinite() { x.signum() } else { 0.0 });
+        return along.normalize() * limit;
+    }
     if n > limit { v * (limit / n) } else { v }
 }
 
 /// The unclipped desired twist (kp/kv) e of the velocity-saturated goto (zero where kv = 0).
 fn desired_twist(error: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
     let ratio = Vector6::from_fn(|i, _| if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 });
-    ratio.component_mul(error)
+    ratio.component_mul(error).map(finite_rate)
 }
 
 /// −kv(ẋ − ẋ_d) with ẋ_d's linear part clipped to vMax and its angular part to wMax.
