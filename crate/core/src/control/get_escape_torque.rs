@@ -6,11 +6,12 @@ use super::detection::Locks;
 use super::gains::JointGains;
 use super::laws::joint_velocity_saturated;
 use crate::math::{Joints, Mat3, Vec3};
-use crate::model::inverse_kinematics::{SHOULDER_OFFSET, nearest};
+use crate::model::inverse_kinematics::nearest;
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
 use crate::model::singularity_functions::SingularDirections;
 use crate::model::tick::Dynamics;
+use crate::model::workspace::nearest_reachable;
 use nalgebra::{Rotation3, Vector6};
 
 /// A displacement [m] beyond which an escape is driven at full strength (the handout's scaling of Δq by
@@ -126,49 +127,13 @@ fn goal_of(kin: &Kinematics, dx: &Vector6<f64>) -> (Vec3, Mat3) {
     (p, turn.matrix() * kin.base_from_wrist_rotation())
 }
 
-/// The nearest point to `p` \[m\] that the wrist centre can reach (joint limits aside), a little inside the
-/// boundary: the horizontal distance from the waist axis at least d2 + d3 (the head-lock cylinder, which
-/// the wrist can never enter), and the distance from the shoulder within the elbow's range.
-///
-/// A goal inside the cylinder is pulled out along its own horizontal direction. One on the axis itself is
-/// as near to every point of the cylinder; it takes the point on the cylinder at the current waist angle
-/// q1, so that the target does not turn with the arm.
-fn into_workspace(p: &Vec3, kin: &Kinematics) -> Vec3 {
-    let forearm = A3.hypot(D4);
-    let (inner, outer) = ((A2 - forearm).abs() + WORKSPACE_MARGIN, A2 + forearm - WORKSPACE_MARGIN);
-    let offset = SHOULDER_OFFSET + WORKSPACE_MARGIN;
-    let mut p = *p;
-    let horizontal = p.xy().norm();
-    if horizontal < offset {
-        let (direction, radius) = if horizontal > 1e-9 {
-            (p.y.atan2(p.x), offset)
-        } else {
-            // On the cylinder itself (x1 = 0, where the task's own pull along x1 leads) at the current q1:
-            // q1 = atan2(y, x) − atan2(d2 + d3, 0).
-            (kin.sin_q[0].atan2(kin.cos_q[0]) + core::f64::consts::FRAC_PI_2, SHOULDER_OFFSET)
-        };
-        p.x = radius * direction.cos();
-        p.y = radius * direction.sin();
-    }
-    // The in-plane distance from the z1 axis and the height, scaled into the planar arm's annulus.
-    let rho = (p.xy().norm_squared() - SHOULDER_OFFSET * SHOULDER_OFFSET).max(0.0).sqrt();
-    let reach = rho.hypot(p.z);
-    let scaled = reach.clamp(inner, outer);
-    if reach > 0.0 && scaled != reach {
-        let (rho, z) = (rho * scaled / reach, p.z * scaled / reach);
-        let horizontal = rho.hypot(SHOULDER_OFFSET);
-        let toward = p.xy().normalize();
-        p = Vec3::new(toward.x * horizontal, toward.y * horizontal, z);
-    }
-    p
-}
-
 /// The goal's own joint coordinates: of the configurations within the joint limits that reach the goal
 /// pose `dx` points to (pulled into the workspace when it lies outside), the one nearest q
 /// (`inverse_kinematics::nearest`). `None` when no configuration within the limits reaches it.
 pub fn goal_configuration(kin: &Kinematics, q: &Joints, dx: &Vector6<f64>) -> Option<Joints> {
     let (p, r) = goal_of(kin, dx);
-    nearest(q, &into_workspace(&p, kin), &r)
+    let q1 = kin.sin_q[0].atan2(kin.cos_q[0]);
+    nearest(q, &nearest_reachable(&p, q1, WORKSPACE_MARGIN), &r)
 }
 
 /// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax.

@@ -108,11 +108,13 @@ fn singular_law<H: SingularityHandler + ?Sized>(
 /// - On, `singularityBlend` off: the handout's switching law (the trait's default).
 /// - On, blend on (the default): the laws of every subset of locks, blended by each lock's weight.
 ///
-/// One value serves one tick: it solves for the goal's configuration once, however many laws blend.
+/// One value serves one tick: it solves for the goal's configuration, and the escape torque toward it,
+/// once, however many laws blend (toward a goal configuration Γ0 does not depend on the locks).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LabSolution {
-    /// The goal's own configuration (`goal_configuration`), once solved for this tick.
-    goal: Option<Option<Joints>>,
+    /// Γ0 toward the goal's own configuration, once solved for this tick; `Some(None)` when no
+    /// configuration within the limits reaches the goal (then Γ0 is the per-lock fallback).
+    toward_goal: Option<Option<Joints>>,
 }
 
 impl SingularityHandler for LabSolution {
@@ -127,9 +129,12 @@ impl SingularityHandler for LabSolution {
         _f_prime: &Vector6<f64>,
         locks: &Locks,
     ) -> Result<Joints, HandlerError> {
-        let d = input.d;
-        let goal = *self.goal.get_or_insert_with(|| goal_configuration(&d.kin, &d.q, input.dx));
-        Ok(get_escape_torque(d, input.dx, locks, &input.gains.joint, goal.as_ref()))
+        let (d, dx, gains) = (input.d, input.dx, &input.gains.joint);
+        let toward_goal = *self.toward_goal.get_or_insert_with(|| {
+            goal_configuration(&d.kin, &d.q, dx)
+                .map(|goal| get_escape_torque(d, dx, locks, gains, Some(&goal)))
+        });
+        Ok(toward_goal.unwrap_or_else(|| get_escape_torque(d, dx, locks, gains, None)))
     }
 
     fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {
