@@ -19,6 +19,27 @@ fn size_of(path: &Path) -> Result<(usize, usize), String> {
     Ok((bytes.len(), gzip_len(&bytes)))
 }
 
+/// Runs `wasm-opt -O3` on `wasm` in place, unless its bytes are those of the last run, whose output is
+/// kept in `cache` (wasm-opt takes about a minute here; an unchanged module need not wait for it).
+fn optimise(wasm_opt: &Path, features: &[&str], wasm: &Path, cache: &Path) -> Result<(), String> {
+    let io = |path: &Path, e: std::io::Error| format!("{}: {e}", path.display());
+    let (cached_input, cached_output) = (cache.join("input.wasm"), cache.join("output.wasm"));
+    let input = std::fs::read(wasm).map_err(|e| io(wasm, e))?;
+    if std::fs::read(&cached_input).is_ok_and(|bytes| bytes == input) && cached_output.is_file() {
+        println!("xtask: wasm-opt skipped: the module is unchanged since the last build");
+        std::fs::copy(&cached_output, wasm).map_err(|e| io(wasm, e))?;
+        return Ok(());
+    }
+    println!("xtask: optimising with wasm-opt -O3 (binaryen from npm)");
+    run(Command::new(wasm_opt).arg("-O3").args(features).arg(wasm).arg("-o").arg(wasm))?;
+    std::fs::create_dir_all(cache).map_err(|e| io(cache, e))?;
+    // The output first: a cached input is only ever beside the output it produced.
+    let _ = std::fs::remove_file(&cached_input);
+    std::fs::copy(wasm, &cached_output).map_err(|e| io(&cached_output, e))?;
+    std::fs::write(&cached_input, &input).map_err(|e| io(&cached_input, e))?;
+    Ok(())
+}
+
 /// Builds web/pkg/ and prints its size.
 pub fn build() -> Result<(), String> {
     setup::wasm_target()?;
@@ -48,8 +69,7 @@ pub fn build() -> Result<(), String> {
         "--enable-multivalue",
         "--enable-simd",
     ];
-    println!("xtask: optimising with wasm-opt -O3 (binaryen from npm)");
-    run(Command::new(&wasm_opt).arg("-O3").args(features).arg(&wasm).arg("-o").arg(&wasm))?;
+    optimise(&wasm_opt, &features, &wasm, &root.join("target/wasm-opt-cache"))?;
     // Node loads web/pkg/puma_lab.js as an ES module through this file (`spec/js-api.md`).
     std::fs::write(
         pkg.join("package.json"),
