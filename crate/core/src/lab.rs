@@ -3,7 +3,7 @@
 use crate::control::Pose;
 use crate::control::detection::{Detection, Locks, Weights};
 use crate::control::gains::Gains;
-use crate::control::handler::LabSolution;
+use crate::control::handler::{CustomHandler, LabSolution, SingularityHandler, TickContext};
 use crate::control::modes::{Mode, Target, command};
 use crate::control::trajectory::Trajectory;
 use crate::error::{InputError, check_goal_position, check_joint_goal, check_within_limits, unit_quaternion};
@@ -66,6 +66,10 @@ pub struct Lab {
     preset: Option<&'static str>,
     /// The spring pushing the arm, while a link is grabbed.
     push: Option<Push>,
+    /// Ticks since the last reset.
+    ticks: u64,
+    /// The handout's functions this lab runs instead of its own solution (student code), kept by `reset`.
+    handler: Option<Box<dyn CustomHandler>>,
 }
 
 impl Lab {
@@ -91,6 +95,8 @@ impl Lab {
             message: String::new(),
             preset: None,
             push: None,
+            ticks: 0,
+            handler: None,
         };
         lab.reset(None)?;
         Ok(lab)
@@ -127,6 +133,7 @@ impl Lab {
         self.message.clear();
         self.preset = None;
         self.push = None;
+        self.ticks = 0;
         self.start_mode();
         Ok(())
     }
@@ -237,14 +244,25 @@ impl Lab {
             }
         };
         let detection = Detection { locks, weights };
-        let tau_commanded = match command(
-            self.mode,
-            &d,
-            target,
-            &Gains::from(&settings),
-            &detection,
-            &mut LabSolution::default(),
-        ) {
+        let mut own = LabSolution::default();
+        let handler: &mut dyn SingularityHandler = match self.handler.as_deref_mut() {
+            Some(custom) => {
+                let goal = match self.mode {
+                    Mode::NHold | Mode::Hold => &self.hold_pose,
+                    _ => &self.goal,
+                };
+                custom.begin_tick(&TickContext {
+                    time: self.state.time,
+                    tick: self.ticks,
+                    goal,
+                    settings: &settings,
+                });
+                custom
+            }
+            None => &mut own,
+        };
+        let tau_commanded = match command(self.mode, &d, target, &Gains::from(&settings), &detection, handler)
+        {
             Ok(tau) => tau,
             Err(failure) => {
                 self.diverged = true;
@@ -270,6 +288,7 @@ impl Lab {
                 self.locks = locks;
                 self.tau = tau;
                 self.tau_commanded = tau_commanded;
+                self.ticks += 1;
                 true
             }
             Err(divergence) => {
@@ -316,6 +335,27 @@ impl Lab {
         self.set_goal_pose(preset.goal)?;
         self.preset = Some(preset.name);
         Ok(())
+    }
+
+    /// Runs `handler` instead of the lab's own solution from the next tick on (`None`: the lab's own);
+    /// `reset` and `load_preset` keep it.
+    pub fn set_handler(&mut self, handler: Option<Box<dyn CustomHandler>>) {
+        self.handler = handler;
+    }
+
+    /// The handler set with `set_handler`, if any.
+    pub fn handler(&self) -> Option<&dyn CustomHandler> {
+        self.handler.as_deref()
+    }
+
+    /// The handler set with `set_handler`, mutably (to read what it recorded).
+    pub fn handler_mut(&mut self) -> Option<&mut (dyn CustomHandler + 'static)> {
+        self.handler.as_deref_mut()
+    }
+
+    /// Ticks run since the last reset.
+    pub fn ticks(&self) -> u64 {
+        self.ticks
     }
 
     /// Grabs a link with the push spring (`Some`), or lets go (`None`).

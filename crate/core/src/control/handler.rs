@@ -2,6 +2,7 @@
 //! `OpDynamics`. The lab's own solution (`LabSolution`) implements it; a student's code plugs in through
 //! the same trait, so both run through one code path.
 
+use super::Pose;
 use super::detection::{Detection, Locks};
 use super::gains::Gains;
 use super::get_escape_torque::{get_escape_torque, goal_configuration};
@@ -10,6 +11,7 @@ use super::laws::op_goto_selected;
 use super::op_dynamics::{blend, op_dynamics_plain, op_dynamics_singular};
 use crate::math::Joints;
 use crate::model::tick::Dynamics;
+use crate::settings::Settings;
 use core::fmt;
 use nalgebra::Vector6;
 
@@ -65,6 +67,36 @@ pub trait SingularityHandler {
     /// the plain law with handling off or no flag set, else the singular law for the set flags.
     fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {
         switching_law(self, input, f_prime)
+    }
+}
+
+/// What a lab knows at the start of a tick beyond `TickInput`: the time, the pose the mode steers to and
+/// the settings (student code reads them as the course's globals).
+#[derive(Clone, Copy, Debug)]
+pub struct TickContext<'a> {
+    /// Simulated time at this tick [s].
+    pub time: f64,
+    /// The servo tick's index since the last reset (0 at the first tick).
+    pub tick: u64,
+    /// The pose the OpDynamics modes steer to: the goal in `goto` and `track`, the captured pose in `hold`
+    /// and `nhold`; the goal in the other modes.
+    pub goal: &'a Pose,
+    pub settings: &'a Settings,
+}
+
+/// A handler a lab runs instead of its own solution (student code): the handout's three functions, told
+/// when each tick starts, and copied with the lab (an A/B comparison or a restored link runs the same code).
+pub trait CustomHandler: SingularityHandler + fmt::Debug {
+    /// Called once at the start of every tick of every mode, before any of the three functions.
+    fn begin_tick(&mut self, context: &TickContext<'_>);
+
+    /// A copy for another lab: the same functions, with fresh per-tick state.
+    fn clone_box(&self) -> Box<dyn CustomHandler>;
+}
+
+impl Clone for Box<dyn CustomHandler> {
+    fn clone(&self) -> Self {
+        self.clone_box()
     }
 }
 
