@@ -134,6 +134,9 @@ impl Lab {
         self.preset = None;
         self.push = None;
         self.ticks = 0;
+        if let Some(handler) = self.handler.as_deref_mut() {
+            handler.reset();
+        }
         self.start_mode();
         Ok(())
     }

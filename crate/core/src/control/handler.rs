@@ -12,6 +12,7 @@ use super::op_dynamics::{blend, op_dynamics_plain, op_dynamics_singular};
 use crate::math::Joints;
 use crate::model::tick::Dynamics;
 use crate::settings::Settings;
+use core::any::Any;
 use core::fmt;
 use nalgebra::Vector6;
 
@@ -92,6 +93,16 @@ pub trait CustomHandler: SingularityHandler + fmt::Debug {
 
     /// A copy for another lab: the same functions, with fresh per-tick state.
     fn clone_box(&self) -> Box<dyn CustomHandler>;
+
+    /// Told when the lab is reset (`Lab::reset`, and so `load_preset`): what it records per run starts
+    /// again. By default nothing.
+    fn reset(&mut self) {}
+
+    /// The handler as `Any`, for an owner that knows its concrete type and reads what it recorded (the JS
+    /// API reads the student code's call counts). By default `None`.
+    fn as_any(&self) -> Option<&dyn Any> {
+        None
+    }
 }
 
 impl Clone for Box<dyn CustomHandler> {

@@ -183,6 +183,13 @@ impl JsLab {
         Ok(())
     }
 
+    /// Runs the student's `code` (`{ getNonsingularSelection?, getEscapeTorque?, opDynamics? }`) instead of
+    /// the lab's own solution from the next tick on; `null` goes back to the lab's own. Kept by `reset`.
+    #[wasm_bindgen(js_name = setStudentCode)]
+    pub fn set_student_code(&mut self, code: JsValue) -> Result<(), JsError> {
+        super::student::set_student_code(&mut self.lab, &code).map_err(|e| js_error("setStudentCode", &e))
+    }
+
     /// The names of every mode.
     pub fn modes() -> Array {
         Mode::ALL.iter().map(|m| JsValue::from_str(m.name())).collect()

@@ -8,3 +8,4 @@ pub mod lab;
 pub mod model;
 pub mod settings;
 pub mod state;
+pub mod student;

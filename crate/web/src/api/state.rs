@@ -6,6 +6,7 @@
 //! and name them once.
 
 use super::convert::to_js;
+use super::student::{Calls, Insight, student_handler};
 use js_sys::{Array, Object};
 use nalgebra::UnitQuaternion;
 use puma_core::control::Pose;
@@ -71,6 +72,16 @@ struct StateView<'a> {
     message: &'a str,
     preset: Option<&'static str>,
     push: Option<PushView>,
+    student_code: StudentCodeView<'a>,
+}
+
+/// `state().studentCode`: whether student code runs, its calls since reset, and the last tick's values
+/// (`student.rs`).
+#[derive(Serialize)]
+struct StudentCodeView<'a> {
+    active: bool,
+    calls: Calls,
+    last: Option<&'a Insight>,
 }
 
 /// `lab`'s state as a plain JS object (`LabState`, plus `preset`).
@@ -111,6 +122,10 @@ pub fn state_object(lab: &Lab) -> Object {
         message: &s.message,
         preset: lab.preset(),
         push,
+        student_code: match student_handler(lab) {
+            Some(h) => StudentCodeView { active: true, calls: h.calls(), last: h.last() },
+            None => StudentCodeView { active: false, calls: Calls::default(), last: None },
+        },
     })
     .unchecked_into()
 }
