@@ -1,4 +1,5 @@
-//! `cargo xtask build`: the release wasm module, wasm-bindgen's JS glue and wasm-opt, into web/pkg/.
+//! `cargo xtask build`: the release wasm module, wasm-bindgen's JS glue and wasm-opt, and the code editor's
+//! bundle (esbuild), into web/pkg/.
 
 use crate::root;
 use crate::setup::{self, run};
@@ -40,6 +41,21 @@ fn optimise(wasm_opt: &Path, features: &[&str], wasm: &Path, cache: &Path) -> Re
     Ok(())
 }
 
+/// Bundles the "Your code" editor (CodeMirror 6, web/code/editor.entry.js) with esbuild from npm into
+/// `pkg`/editor.js, one minified ES module the page serves itself (no CDN). The npm packages live in
+/// tests/node_modules, which esbuild is told to resolve from (`NODE_PATH`).
+fn bundle_editor(root: &Path, pkg: &Path) -> Result<(), String> {
+    setup::npm_packages()?;
+    let esbuild = root.join("tests/node_modules/.bin/esbuild");
+    println!("xtask: bundling the code editor with esbuild (npm)");
+    run(Command::new(&esbuild)
+        .arg(root.join("web/code/editor.entry.js"))
+        .args(["--bundle", "--format=esm", "--minify", "--target=es2020", "--log-level=warning"])
+        .arg(format!("--outfile={}", pkg.join("editor.js").display()))
+        .env("NODE_PATH", root.join("tests/node_modules"))
+        .current_dir(root))
+}
+
 /// Builds web/pkg/ and prints its size.
 pub fn build() -> Result<(), String> {
     setup::wasm_target()?;
@@ -76,17 +92,22 @@ pub fn build() -> Result<(), String> {
         "{\n  \"name\": \"puma-lab\",\n  \"type\": \"module\",\n  \"main\": \"puma_lab.js\",\n  \"private\": true\n}\n",
     )
     .map_err(|e| format!("web/pkg/package.json: {e}"))?;
+    bundle_editor(&root, &pkg)?;
     let (wasm, wasm_gzip) = size_of(&pkg.join("puma_lab_bg.wasm"))?;
     let (js, js_gzip) = size_of(&pkg.join("puma_lab.js"))?;
+    let (editor, editor_gzip) = size_of(&pkg.join("editor.js"))?;
     let kb = |n: usize| n as f64 / 1000.0;
     println!(
         "xtask: web/pkg/puma_lab_bg.wasm {:.1} kB ({:.1} kB gzip), puma_lab.js {:.1} kB ({:.1} kB gzip); \
-         download {:.1} kB gzip (budget 1000 kB, aim 600 kB)",
+         download {:.1} kB gzip (budget 1000 kB, aim 600 kB); editor.js {:.1} kB ({:.1} kB gzip, loaded after \
+         the first frame)",
         kb(wasm),
         kb(wasm_gzip),
         kb(js),
         kb(js_gzip),
-        kb(wasm_gzip + js_gzip)
+        kb(wasm_gzip + js_gzip),
+        kb(editor),
+        kb(editor_gzip)
     );
     Ok(())
 }
