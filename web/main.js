@@ -71,6 +71,10 @@ async function boot() {
     requestAnimationFrame(frame);
   };
   requestAnimationFrame(frame);
+  // The "Your code" section (web/code/): its editor bundle loads after the lab is up and drawing.
+  import('./code/panel.js')
+    .then(({ mountCode }) => mountCode())
+    .catch((error) => console.error('the "Your code" section did not load', error));
 }
 
 boot().catch((error) => {
