@@ -151,10 +151,10 @@ const slow = (gv) => {
 const BAD = [
   ['getNonsingularSelection', () => { throw new Error('my bug'); }, /threw Error: my bug \(line \d+\)/],
   ['getNonsingularSelection', returning(Array.from({ length: 5 }, () => [1, 0, 0, 0, 0])), /returned 5 rows of 5 numbers; expected 5 rows of 6 numbers/],
-  ['getNonsingularSelection', (gv) => gv.la.eye(6), /returned 6 rows of 6 numbers; expected 5 rows of 6 numbers/],
-  ['getNonsingularSelection', (gv) => firstRows(gv).flat(), /returned an array of 30 that is not an array of rows/],
+  ['getNonsingularSelection', (gv) => [...gv.la.eye(6), [0, 0, 0, 0, 0, 1]], /returned 7 rows; expected at most 6 rows of 6 numbers \(n′ = 5 now\)/],
+  ['getNonsingularSelection', (gv) => firstRows(gv).flat(), /returned an array of 30 that is not an array of rows; expected an array of rows of 6 numbers \(the handout's S has n′ = 5 rows now\)/],
+  ['getNonsingularSelection', returning([[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0]]), /returned 2 rows of 6, 5 numbers; expected 2 rows of 6 numbers/],
   ['getNonsingularSelection', (gv) => { const s = firstRows(gv); s[2][3] = NaN; return s; }, /returned NaN at row 2, column 3; expected finite numbers/],
-  ['getNonsingularSelection', slow, /took \d+ ms; the limit is 50 ms per call/],
   ['getEscapeTorque', returning([0, 0, 0, 0, Infinity, 0]), /returned Infinity at \[4\]; expected finite numbers/],
   ['getEscapeTorque', returning(7), /returned a number; expected an array of 6 numbers/],
   ['getEscapeTorque', returning(undefined), /returned undefined; expected an array of 6 numbers/],
@@ -194,6 +194,24 @@ test('bad student code of every kind stops the lab with the function, tick and f
     assert.equal(l.step(200), 200, `${what}: the lab's own solution runs again`);
     assert.equal(l.state().diverged, false);
   }
+  l.free();
+});
+
+test('calls over 50 ms stop the lab when three in a row are slow; one slow call (a GC pause) does not', () => {
+  const l = new Lab();
+  l.loadPreset('head-lock');
+  l.setStudentCode(badFrom('getNonsingularSelection', 20, (gv) => (gv.tick === 20 ? slow(gv) : firstRows(gv))));
+  assert.equal(l.step(40), 40, 'one slow call is tolerated');
+  l.loadPreset('head-lock');
+  l.setStudentCode(badFrom('getNonsingularSelection', 20, slow));
+  assert.equal(l.step(20), 20);
+  assert.equal(l.step(100), 2, 'ticks 20 and 21 ran (slow), tick 22 stopped');
+  const s = l.state();
+  assert.equal(s.diverged, true);
+  assert.match(s.message, /^stopped at t = 0\.022 s: getNonsingularSelection at tick 22 took \d+, \d+, \d+ ms in 3 calls in a row; the limit is 50 ms per call$/);
+  l.setStudentCode(null);
+  l.loadPreset('head-lock');
+  assert.equal(l.step(100), 100);
   l.free();
 });
 

@@ -269,21 +269,24 @@ function sixNumbers(v) {
   return out;
 }
 
-/** Checks that `v` is `rows` rows of 6 finite numbers; returns them row by row, or what is wrong. */
-function selectionRows(v, rows) {
-  const expected = `expected ${rows} rows of 6 numbers (one per direction the arm can still move in)`;
+/**
+ * Checks that `v` is S: 0 to 6 rows of 6 finite numbers (the handout's S has n′ = 6 − the number of locks
+ * set rows, `nPrime`, named in the messages); returns them row-major, or a string saying what is wrong.
+ */
+function selectionRows(v, nPrime) {
+  const expected = `expected an array of rows of 6 numbers (the handout's S has n′ = ${nPrime} rows now)`;
   if (!Array.isArray(v)) return `returned ${kind(v)}; ${expected}`;
-  if (v.length > 0 && !v.every((row) => Array.isArray(row) || row instanceof Float64Array)) {
+  if (!v.every((row) => Array.isArray(row) || row instanceof Float64Array)) {
     return `returned an array of ${v.length} that is not an array of rows; ${expected}`;
   }
+  const count = (n) => `${n} ${n === 1 ? 'row' : 'rows'}`;
+  if (v.length > 6) return `returned ${count(v.length)}; expected at most 6 rows of 6 numbers (n′ = ${nPrime} now)`;
   const widths = [...new Set(v.map((row) => row.length))];
-  if (v.length !== rows || widths.some((w) => w !== 6)) {
-    const count = `${v.length} ${v.length === 1 ? 'row' : 'rows'}`;
-    const shape = widths.length <= 1 ? `${count} of ${widths[0] ?? 0} numbers` : `${count} of ${widths.join(', ')} numbers`;
-    return `returned ${shape}; ${expected}`;
+  if (widths.some((w) => w !== 6)) {
+    return `returned ${count(v.length)} of ${widths.join(', ')} numbers; expected ${count(v.length)} of 6 numbers`;
   }
-  const out = new Float64Array(rows * 6);
-  for (let i = 0; i < rows; i++) {
+  const out = new Float64Array(v.length * 6);
+  for (let i = 0; i < v.length; i++) {
     for (let j = 0; j < 6; j++) {
       const x = v[i][j];
       if (typeof x !== 'number') return `returned ${kind(x)} at row ${i}, column ${j}; expected numbers`;
@@ -296,11 +299,12 @@ function selectionRows(v, rows) {
 
 /**
  * Calls a student function `fn` (with `self` as `this`) on `gv` and, when given, `fPrime` (a 6-array),
- * and checks its result: `rows` ≥ 0 asks for that many rows of 6 numbers (S), −1 for 6 numbers (Γ0, τ).
+ * and checks its result: `rows` ≥ 0 asks for S (0 to 6 rows of 6 numbers; `rows` is the handout's n′, named
+ * in messages), −1 for 6 numbers (Γ0, τ).
  * Returns `{ value }` (a Float64Array, row-major) or `{ error }` (what went wrong, without the function's
- * name), and `ms`, the call's duration. A call longer than `limitMs` is an error even if its result is good.
+ * name), and `ms`, the call's wall-clock duration (student.rs applies the time limit).
  */
-export function callStudent(fn, self, gv, fPrime, rows, limitMs) {
+export function callStudent(fn, self, gv, fPrime, rows) {
   const start = performance.now();
   let result;
   try {
@@ -309,7 +313,6 @@ export function callStudent(fn, self, gv, fPrime, rows, limitMs) {
     return { error: `threw ${describeThrown(thrown)}`, ms: performance.now() - start };
   }
   const ms = performance.now() - start;
-  if (ms > limitMs) return { error: `took ${ms.toFixed(0)} ms; the limit is ${limitMs} ms per call`, ms };
   let checked;
   try {
     checked = rows >= 0 ? selectionRows(result, rows) : sixNumbers(result);

@@ -29,10 +29,16 @@ use puma_core::settings::Settings;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// The longest one call of a student function may take [ms], measured with `performance.now()`. A
-/// servo tick at 1 kHz has 1 ms of real time, so this is far beyond real time; it stops code that hangs
-/// for long (it cannot interrupt an endless loop: the page runs new code in a Worker first for that).
+/// The longest one call of a student function may take [ms], wall clock (`performance.now()`). A servo
+/// tick at 1 kHz has 1 ms of real time, so this is far beyond real time. A garbage collection, the JIT
+/// or a busy machine can stretch one call past it now and then, so the lab stops only when
+/// `SLOW_CALLS_MAX` calls of one function in a row take longer, or one call takes `CALL_HARD_LIMIT_MS`.
+/// (No limit can interrupt an endless loop: the page runs new code in a Worker first for that.)
 pub const CALL_LIMIT_MS: f64 = 50.0;
+/// Consecutive calls of one function over `CALL_LIMIT_MS` that stop the lab.
+pub const SLOW_CALLS_MAX: u32 = 3;
+/// One call longer than this stops the lab at once [ms].
+pub const CALL_HARD_LIMIT_MS: f64 = 1000.0;
 
 /// The longest reason kept in a stop message [characters], so the whole message stays under 300.
 const REASON_MAX: usize = 230;
@@ -44,7 +50,7 @@ extern "C" {
     fn build_gv(data: &[f64]) -> Result<JsValue, JsValue>;
 
     /// Calls `f` with `this` = `this`, on `gv` (and `f_prime` unless undefined), times it and checks the
-    /// result: `{ value: Float64Array } | { error: string }`.
+    /// result: `{ value: Float64Array, ms } | { error: string, ms }`.
     #[wasm_bindgen(js_name = callStudent, catch)]
     fn call_student(
         f: &Function,
@@ -52,7 +58,6 @@ extern "C" {
         gv: &JsValue,
         f_prime: &JsValue,
         rows: i32,
-        limit_ms: f64,
     ) -> Result<JsValue, JsValue>;
 }
 
@@ -194,6 +199,9 @@ pub struct StudentHandler {
     called_this_tick: bool,
     calls: Calls,
     last: Option<Insight>,
+    /// The durations [ms] of the latest calls in a row over `CALL_LIMIT_MS`, per function (selection,
+    /// escape, opDynamics).
+    slow: [Vec<f64>; 3],
 }
 
 impl fmt::Debug for StudentHandler {
@@ -273,6 +281,7 @@ impl StudentHandler {
             called_this_tick: false,
             calls: Calls::default(),
             last: None,
+            slow: Default::default(),
         }
     }
 
@@ -309,8 +318,8 @@ impl StudentHandler {
         Ok(gv)
     }
 
-    /// Calls the student's `f` (the handout's `function`) and returns its checked numbers: `rows` rows of
-    /// 6 (S) or, with `rows` = −1, 6 numbers.
+    /// Calls the student's `f` (the handout's `function`) and returns its checked numbers: with `rows` ≥ 0
+    /// S, 0 to 6 rows of 6 (`rows` is the handout's n′, for messages); with `rows` = −1, 6 numbers.
     fn call(
         &mut self,
         function: &'static str,
@@ -325,15 +334,40 @@ impl StudentHandler {
             Some(v) => Float64Array::from(v.as_slice()).into(),
             None => JsValue::UNDEFINED,
         };
-        let outcome = call_student(f, &self.code.this, &gv, &f_prime, rows, CALL_LIMIT_MS).map_err(|e| {
+        let outcome = call_student(f, &self.code.this, &gv, &f_prime, rows).map_err(|e| {
             self.error(function, &format!("could not be called: {}", unreadable("function", None, &e)))
         })?;
         let field = |key: &str| Reflect::get(&outcome, &key.into()).unwrap_or(JsValue::UNDEFINED);
         if let Some(reason) = field("error").as_string() {
             return Err(self.error(function, &reason));
         }
+        self.time_limit(function, field("ms").as_f64().unwrap_or(0.0))?;
         let value: Float64Array = field("value").unchecked_into();
         Ok(value.to_vec())
+    }
+
+    /// Applies the per-call time limit to a call of `function` that took `ms`.
+    fn time_limit(&mut self, function: &'static str, ms: f64) -> Result<(), HandlerError> {
+        let slow =
+            &mut self.slow[[SELECTION, ESCAPE, OP_DYNAMICS].iter().position(|f| *f == function).unwrap_or(2)];
+        if ms <= CALL_LIMIT_MS {
+            slow.clear();
+            return Ok(());
+        }
+        slow.push(ms);
+        if ms > CALL_HARD_LIMIT_MS {
+            return Err(
+                self.error(function, &format!("took {ms:.0} ms; the limit is {CALL_LIMIT_MS} ms per call"))
+            );
+        }
+        if slow.len() as u32 >= SLOW_CALLS_MAX {
+            let times = slow.iter().map(|ms| format!("{ms:.0}")).collect::<Vec<_>>().join(", ");
+            let what = format!(
+                "took {times} ms in {SLOW_CALLS_MAX} calls in a row; the limit is {CALL_LIMIT_MS} ms per call"
+            );
+            return Err(self.error(function, &what));
+        }
+        Ok(())
     }
 
     /// The lab's own S, Γ0 and τ (the switching law) at this tick's state.
@@ -360,14 +394,14 @@ impl SingularityHandler for StudentHandler {
         let Some(f) = self.code.selection.clone() else {
             return self.own.selection(input, locks);
         };
-        let rows = 6 - locks.count();
+        let n_prime = 6 - locks.count();
         self.calls.get_nonsingular_selection += 1;
-        let entries = self.call(SELECTION, &f, input, None, rows as i32)?;
+        let entries = self.call(SELECTION, &f, input, None, n_prime as i32)?;
         let mut s = Matrix6::zeros();
         for (k, x) in entries.iter().enumerate() {
             s[(k / 6, k % 6)] = *x;
         }
-        let selection = Selection { s, rows };
+        let selection = Selection { s, rows: entries.len() / 6 };
         self.this_tick.s = Some(rows_of(&selection));
         Ok(selection)
     }
@@ -434,6 +468,7 @@ impl CustomHandler for StudentHandler {
     fn reset(&mut self) {
         self.calls = Calls::default();
         self.last = None;
+        self.slow = Default::default();
     }
 
     fn as_any(&self) -> Option<&dyn Any> {
