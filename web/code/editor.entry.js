@@ -1,8 +1,9 @@
-// The editor of the "Your code" section: CodeMirror 6 with JavaScript highlighting. This file is the
-// entry that `cargo xtask build` bundles with esbuild into web/pkg/editor.js (the page loads that
-// bundle, never this file, which imports npm packages by name).
+// The editor of the "Your code" section: CodeMirror 6 with JavaScript highlighting, in One Dark to sit
+// in the page's dark panel. This file is the entry that `cargo xtask build` bundles with esbuild into
+// web/pkg/editor.js (the page loads that bundle, never this file, which imports npm packages by name).
 import { EditorView, basicSetup } from 'codemirror';
 import { javascript } from '@codemirror/lang-javascript';
+import { oneDark } from '@codemirror/theme-one-dark';
 import { EditorState, StateEffect, StateField } from '@codemirror/state';
 import { Decoration } from '@codemirror/view';
 
@@ -40,6 +41,7 @@ export function createEditor(parent, text, onChange) {
       extensions: [
         basicSetup,
         javascript(),
+        oneDark,
         errorLine,
         EditorView.lineWrapping,
         EditorView.contentAttributes.of({ 'aria-label': 'Your code (JavaScript)' }),
