@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { labSuite, withLab, screenshot, root } from './harness.mjs';
+import { labSuite, withLab, screenshot, elementShot, root } from './harness.mjs';
 
 const suite = labSuite();
 
@@ -67,8 +67,9 @@ test('the editor highlights JavaScript and starts with the template, which runs 
     assert.ok(!own.diverged && own.torqueRatioPeak <= 1, `the lab's solution passes: peak ${own.torqueRatioPeak}`);
 
     // The template as it stands (S = I, Γ0 = 0): Run installs it, the badges show, the peak goes over.
-    await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
+    // (The preset is loaded after the check run: meanwhile the lab's own solution would have escaped.)
     await runCode(page);
+    await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
     const status = await page.textContent('[data-code-status]');
     assert.match(status, /Running: getNonsingularSelection, getEscapeTorque; the lab's own opDynamics/, status);
     const mine = await stepLab(page, 3000);
@@ -121,11 +122,12 @@ test('a throwing function, a wrong shape and NaN each stop the lab with the bann
       // The code of the case before still throws at once in a lock: back to the lab's own first.
       await page.evaluate(() => {
         window.lab.setStudentCode(null);
-        window.lab.loadPreset('wrist-lock');
+        window.lab.reset();
       });
       await page.waitForSelector('[data-banner][hidden]', { state: 'attached' });
       await setCode(page, c.code);
       await runCode(page);
+      await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
       await page.waitForSelector('[data-banner]:not([hidden])', { timeout: 10_000 });
       const banner = await page.textContent('[data-banner]');
       assert.ok(banner.includes(`${c.fn} at tick`), `${c.name}: the banner names ${c.fn}: ${banner}`);
@@ -225,23 +227,49 @@ test('the code survives a reload, never runs by itself, and never reaches the pa
   });
 });
 
-test('screenshots at 1280×800 and 420 px with code running, and the frame time with a reference-like solution', async (t) => {
+/** Frame time and real-time ratio over `ms` of steady running: frameStats() over the frames drawn then,
+ *  and simulated seconds per wall-clock second. */
+async function steady(page, ms) {
+  return page.evaluate(async (wait) => {
+    const t0 = window.lab.state().time;
+    const w0 = performance.now();
+    await new Promise((r) => setTimeout(r, wait));
+    const stats = window.labView.frameStats();
+    return { ...stats, realTime: (window.lab.state().time - t0) / ((performance.now() - w0) / 1000) };
+  }, ms);
+}
+
+const fmt = (s) => `frame median ${s.medianMs.toFixed(2)} ms, p95 ${s.p95Ms.toFixed(2)} ms over ${s.frames} frames, ${s.realTime.toFixed(2)}× real time`;
+
+test('screenshots at 1280×800 and 420 px with code running; frame time with a reference-like solution against the lab\'s own', async (t) => {
   const reference = fs.existsSync(referencePath) ? fs.readFileSync(referencePath, 'utf8') : null;
   for (const [name, options] of [['student-code-1280', { width: 1280, height: 800 }], ['student-code-420', { width: 420, height: 900 }]]) {
     await withLab(suite.browser, suite.server.url, options, async ({ page, errors }) => {
       await editorReady(page);
-      await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
+      const wide = options.width > 900;
+      // The lab's own solution first, on the same page (the baseline of the frame time; the frame stats
+      // keep the last 240 frames, so each measure waits longer than that).
+      if (wide) {
+        await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
+        t.diagnostic(`${name}, the lab's own solution: ${fmt(await steady(page, 4500))}`);
+      }
       if (reference) await setCode(page, reference);
       await runCode(page);
+      await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
+      if (wide) t.diagnostic(`${name}, ${reference ? 'the reference solution (tests/api/students)' : 'the template'}: ${fmt(await steady(page, 4500))}`);
+      await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
       await page.waitForFunction(() => document.querySelectorAll('[data-code-insight] table').length >= 2);
       await page.evaluate(() => document.querySelector('[data-code-section]').scrollIntoView());
-      await page.waitForTimeout(1500);
-      const stats = await page.evaluate(() => window.labView.frameStats());
-      t.diagnostic(`${name}: ${reference ? 'reference solution' : 'template'} running: frame median ${stats.medianMs.toFixed(2)} ms, p95 ${stats.p95Ms.toFixed(2)} ms over ${stats.frames} frames`);
+      await page.waitForTimeout(300);
       const state = await page.evaluate(() => window.lab.state());
       assert.equal(state.studentCode.active, true);
       assert.ok(!state.diverged, state.message);
       await screenshot(page, name);
+      if (wide) {
+        await page.evaluate(() => document.querySelector('[data-singularity]').scrollIntoView());
+        await elementShot(page, 'section:has([data-singularity])', `${name}-locks`);
+        assert.equal(await page.isVisible('[data-code-badge="locks"]'), true, 'the badge shows beside the lights');
+      }
       assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
     });
   }

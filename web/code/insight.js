@@ -42,7 +42,23 @@ export class Insight {
   constructor(element) {
     this.element = element;
     this.tick = null;
+    /** The functions the running code exports (to say why one of its values is missing). */
+    this.exports = [];
     this.element.replaceChildren(el('p', 'insight-empty', 'Run your code in an operational-space mode (goto, track) to see what your functions return next to the lab\'s own solution.'));
+  }
+
+  /** Why the student has no value from `fn` at a tick: their opDynamics gives τ itself, the function is not
+   *  written (the lab's own ran), or it was not called at that tick. */
+  missing(fn) {
+    if (this.exports.includes('opDynamics')) return 'not called: your opDynamics computes τ itself';
+    if (!this.exports.includes(fn)) return `the lab's own (${fn} not written)`;
+    return 'not called at this tick';
+  }
+
+  /** Remembers which functions the code now running exports, and draws afresh. */
+  setExports(names) {
+    this.exports = names;
+    this.tick = null;
   }
 
   /** Redraws for `last` (`state().studentCode.last`, or null) unless it is the tick already shown. */
@@ -56,7 +72,7 @@ export class Insight {
     const { student, lab } = last;
     if (student.S || lab.S) {
       const box = el('div', 'insight-pair');
-      box.append(student.S ? matrixTable(student.S, lab.S, `your S (${student.S.length} rows)`) : el('p', 'insight-none', 'S: the lab\'s own (getNonsingularSelection not written)'));
+      box.append(student.S ? matrixTable(student.S, lab.S, `your S (${student.S.length} rows)`) : el('p', 'insight-none', `your S: ${this.missing('getNonsingularSelection')}`));
       if (lab.S) box.append(matrixTable(lab.S, student.S, `lab's S (${lab.S.length} rows)`));
       parts.push(box);
       if (student.S && lab.S && student.S.length === lab.S.length) {
@@ -80,7 +96,7 @@ export class Insight {
         const tr = el('tr');
         tr.append(el('th', '', who));
         if (!values) {
-          const td = el('td', 'insight-none', who === 'yours' ? 'the lab\'s own' : '—');
+          const td = el('td', 'insight-none', who === 'yours' ? this.missing('getEscapeTorque') : '—');
           td.colSpan = 6;
           tr.append(td);
         } else {

@@ -189,8 +189,10 @@ export async function mountCode() {
     const text = editor.text();
     storage.write(text);
     status.textContent = 'Checking your code in the background…';
+    const started = performance.now();
     try {
       const result = await vet(text, snapshotOf(window.lab));
+      const took = `${((performance.now() - started) / 1000).toFixed(1)} s`;
       if (!result.ok) {
         let { line, message } = result;
         if (result.stage === 'load' && line === null && result.name === 'SyntaxError') {
@@ -211,9 +213,11 @@ export async function mountCode() {
       const code = await loadModule(text);
       window.lab.setStudentCode(code);
       installed = text;
+      insight.setExports(Object.keys(code));
       const own = FUNCTIONS.filter((name) => !(name in code));
       const yours = FUNCTIONS.filter((name) => name in code);
-      const notes = [`Running: ${yours.length ? yours.join(', ') : 'none of the three (all the lab\'s own)'}${own.length && yours.length ? `; the lab's own ${own.join(', ')}` : ''}.`];
+      const notes = [`Running: ${yours.length ? yours.join(', ') : 'none of the three (all the lab\'s own)'}${own.length && yours.length ? `; the lab's own ${own.join(', ')}` : ''}.`,
+        `(Checked on ${(result.ticks / 1000).toFixed(1)} s of simulated time in ${took}.)`];
       if (result.faults.length) {
         const first = result.faults[0];
         notes.push(`The check run stopped in ${first.phase}: ${first.message}`);

@@ -11,7 +11,7 @@ import init, { Lab } from '../pkg/puma_lab.js';
 
 /** Simulated time of the check run in the page's state [s], and on each singular scenario. */
 const PAGE_SECONDS = 1.5;
-const PRESET_SECONDS = 0.5;
+const PRESET_SECONDS = 0.25;
 /** Ticks between heartbeats (a few ms of stepping). */
 const BEAT_TICKS = 25;
 const FUNCTIONS = ['getNonsingularSelection', 'getEscapeTorque', 'opDynamics'];
