@@ -256,7 +256,31 @@ test('screenshots at 1280×800 and 420 px with code running; frame time with a r
       if (reference) await setCode(page, reference);
       await runCode(page);
       await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
-      if (wide) t.diagnostic(`${name}, ${reference ? 'the reference solution (tests/api/students)' : 'the template'}: ${fmt(await steady(page, 4500))}`);
+      if (wide) {
+        t.diagnostic(`${name}, ${reference ? 'the reference solution (tests/api/students)' : 'the template'}: ${fmt(await steady(page, 4500))}`);
+        // The tick itself in this browser, on a lab of the page's module: the page's code against the
+        // lab's own, 2000 ticks of the approach across the wrist lock, best of three.
+        const tick = await page.evaluate(async (src) => {
+          const url = URL.createObjectURL(new Blob([src], { type: 'text/javascript' }));
+          const code = { ...(await import(url)) };
+          const Lab = window.lab.constructor;
+          const time = (c) => {
+            let best = Infinity;
+            for (let k = 0; k < 3; k++) {
+              const lab = new Lab();
+              lab.setStudentCode(c);
+              lab.loadPreset('approach-across-wrist');
+              const t0 = performance.now();
+              lab.step(2000);
+              best = Math.min(best, (performance.now() - t0) / 2000);
+              lab.free();
+            }
+            return best * 1000;
+          };
+          return { own: time(null), student: time(code) };
+        }, reference ?? await page.evaluate(() => window.labCode.text()));
+        t.diagnostic(`${name}, tick in Chromium: the lab's own ${tick.own.toFixed(1)} µs, the JS code ${tick.student.toFixed(1)} µs (${(tick.student * 16.7 / 1000).toFixed(2)} ms per 60 Hz frame of 1 kHz ticks)`);
+      }
       await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
       await page.waitForFunction(() => document.querySelectorAll('[data-code-insight] table').length >= 2);
       await page.evaluate(() => document.querySelector('[data-code-section]').scrollIntoView());

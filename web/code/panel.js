@@ -191,7 +191,8 @@ export async function mountCode() {
     status.textContent = 'Checking your code in the background…';
     const started = performance.now();
     try {
-      const result = await vet(text, snapshotOf(window.lab));
+      const snapshot = snapshotOf(window.lab);
+      const result = await vet(text, snapshot);
       const took = `${((performance.now() - started) / 1000).toFixed(1)} s`;
       if (!result.ok) {
         let { line, message } = result;
@@ -200,12 +201,7 @@ export async function mountCode() {
           if (at) line = at.line;
         }
         const where = line ? ` (line ${line})` : '';
-        const what = {
-          timeout: 'Not run: ',
-          load: 'Your module did not load: ',
-          install: 'Not run: ',
-          check: 'Not run: ',
-        }[result.stage] ?? 'Not run: ';
+        const what = result.stage === 'load' ? 'Your module did not load: ' : 'Not run: ';
         showError(`${what}${message}${where}`, line);
         status.textContent = installed === null ? 'The lab runs its own solution.' : 'The lab still runs the code you ran before.';
         return;
@@ -217,7 +213,7 @@ export async function mountCode() {
       const own = FUNCTIONS.filter((name) => !(name in code));
       const yours = FUNCTIONS.filter((name) => name in code);
       const notes = [`Running: ${yours.length ? yours.join(', ') : 'none of the three (all the lab\'s own)'}${own.length && yours.length ? `; the lab's own ${own.join(', ')}` : ''}.`,
-        `(Checked on ${(result.ticks / 1000).toFixed(1)} s of simulated time in ${took}.)`];
+        `(Checked on ${(result.ticks / snapshot.settings.servoRate).toFixed(1)} s of simulated time in ${took}.)`];
       if (result.faults.length) {
         const first = result.faults[0];
         notes.push(`The check run stopped in ${first.phase}: ${first.message}`);

@@ -51,8 +51,8 @@ export function getEscapeTorque(gv, fPrime) {
 }
 
 // The whole command τ [N·m] (6 numbers), in place of the lab's law; leave it commented out to have the
-// lab apply the handout's equations (1)–(3) with your S and Γ0 (and gravity compensation). Called every
-// tick of an operational-space mode, in a lock or not.
+// lab apply the handout's equations (1)–(3) with your S and Γ0 (the README lists the terms it adds,
+// gravity among them). Called every tick of an operational-space mode, in a lock or not.
 //
 // Outside every lock: the plain operational-space law with the full Jacobian. In a lock: reduce J with S,
 // form the reduced Λ, and add Γ0 through the null-space projection. Remember gravity.

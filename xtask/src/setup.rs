@@ -73,7 +73,8 @@ pub fn wasm_bindgen_cli() -> Result<(), String> {
     run(Command::new("cargo").args(["install", "wasm-bindgen-cli", "--version", &version, "--force"]))
 }
 
-/// The npm packages of tests/ (playwright-core, pngjs, binaryen), installed from the lock file.
+/// The npm packages of tests/ (playwright-core, pngjs, binaryen, and CodeMirror with esbuild for the code
+/// editor's bundle), installed from the lock file.
 pub fn npm_packages() -> Result<(), String> {
     let tests = root().join("tests");
     let stamp = tests.join("node_modules/.package-lock.json");
