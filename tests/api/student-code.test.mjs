@@ -4,6 +4,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import lab, { pumaModel, assertClose } from './load.mjs';
+import { runPreset } from './students/scenario.mjs';
+import * as reference from './students/reference.mjs';
+import * as nothing from './students/do-nothing.mjs';
+import * as selectionOnly from './students/selection-only.mjs';
 
 const { Lab } = lab;
 
@@ -249,4 +253,79 @@ test('state().studentCode counts the calls since reset and shows the last values
   assert.deepEqual(l.state().studentCode.calls, { getNonsingularSelection: 0, getEscapeTorque: 0, opDynamics: 0 });
   assert.equal(l.state().studentCode.last, null);
   l.free();
+});
+
+// The three reference students (tests/api/students/) on every preset, against the lab's own solution.
+// Each run is 8 s of simulation, looked at every LOOK ticks (time to goal to LOOK ms).
+const LOOK = 5;
+const PRESETS = Lab.presets().map((p) => p.name);
+/** The presets that start inside a lock (the rest start far from one, or approach one). */
+const SINGULAR = ['head-lock', 'elbow-lock-near', 'elbow-lock-beyond-reach', 'head-lock-inward', 'wrist-lock', 'head-elbow', 'head-wrist', 'elbow-wrist', 'ready-all-three'];
+/** Their goals lie beyond reach: no solution reaches them (the README's table: "not reached"). */
+const OUT_OF_REACH = ['elbow-lock-beyond-reach', 'head-lock-inward'];
+const run = (preset, options) => runPreset(Lab, preset, { every: LOOK, ...options });
+const show = (o) => `time ${o.timeToGoal}, error ${(o.positionError * 1000).toFixed(1)} mm ${(o.angleError * 180 / Math.PI).toFixed(1)}°, peak ${o.peak.toFixed(2)}${o.diverged ? `, diverged: ${o.message}` : ''}`;
+const rustSwitching = new Map(PRESETS.map((p) => [p, run(p, { settings: { singularityBlend: false } })]));
+
+test('a student S equal to the lab\'s, with the lab\'s escape, reproduces the Rust switching law to the table\'s digits', () => {
+  for (const preset of PRESETS) {
+    const rust = rustSwitching.get(preset);
+    const js = run(preset, { code: { getNonsingularSelection: reference.getNonsingularSelection } });
+    const what = `${preset}: JS ${show(js)}; Rust ${show(rust)}`;
+    assert.equal(js.diverged, false, what);
+    assert.equal(js.timeToGoal === null, rust.timeToGoal === null, what);
+    if (rust.timeToGoal !== null) assert.ok(Math.abs(js.timeToGoal - rust.timeToGoal) <= 0.01, what);
+    assert.ok(Math.abs(js.positionError - rust.positionError) <= 1e-4, what);
+    assert.ok(Math.abs(js.angleError - rust.angleError) <= 0.1 * Math.PI / 180, what);
+    assert.ok(Math.abs(js.peak - rust.peak) <= 0.01, what);
+  }
+});
+
+test('the reference student reaches every goal the Rust solution reaches; the switching law fails the basic test where Rust\'s does', () => {
+  for (const preset of PRESETS) {
+    const rust = rustSwitching.get(preset);
+    const js = run(preset, { code: reference });
+    const what = `${preset}: JS reference ${show(js)}; Rust switching ${show(rust)}`;
+    assert.equal(js.diverged, false, what);
+    if (OUT_OF_REACH.includes(preset)) {
+      assert.equal(js.timeToGoal, null, what);
+      assert.ok(Math.abs(js.positionError - rust.positionError) < 0.01, `${what}: ends within 1 cm of where Rust ends`);
+    } else {
+      assert.notEqual(js.timeToGoal, null, what);
+      assert.ok(js.timeToGoal < rust.timeToGoal + 3, `${what}: at most 3 s later`);
+      assert.ok(js.positionError < 0.005 && js.angleError < 2 * Math.PI / 180, what);
+    }
+    // The handout's law switches at the flags: where the Rust switching law exceeds the limits, so does this.
+    if (rust.peak > 1) assert.ok(js.peak > 1, what);
+    if (preset === 'far-from-singular') assert.ok(js.peak <= 1, what);
+  }
+});
+
+test('the do-nothing student (S = I, Γ0 = 0) fails the basic test in every singular preset', () => {
+  for (const preset of SINGULAR) {
+    const off = run(preset, { settings: { singularityHandling: false } });
+    const js = run(preset, { code: nothing });
+    const what = `${preset}: do-nothing ${show(js)}; handling off ${show(off)}`;
+    assert.ok(js.diverged || js.peak > 1, what);
+    assert.ok(Math.abs(js.peak - off.peak) <= 0.01 * off.peak, `${what}: the plain law's peak`);
+  }
+});
+
+test('the selection-only student (Γ0 = 0) keeps within the limits but stays in the lock, type I and type II alike', () => {
+  const stuck = ['head-lock', 'elbow-lock-near', 'wrist-lock', 'head-elbow', 'head-wrist', 'elbow-wrist', 'ready-all-three'];
+  for (const preset of SINGULAR) {
+    const js = run(preset, { code: selectionOnly });
+    const what = `${preset}: selection-only ${show(js)}`;
+    assert.equal(js.diverged, false, what);
+    assert.ok(js.peak <= 1, `${what}: passes the basic test`);
+    if (stuck.includes(preset)) {
+      assert.equal(js.timeToGoal, null, what);
+      assert.ok(js.positionError > 0.05 || js.angleError > 10 * Math.PI / 180, `${what}: far from the goal`);
+    }
+  }
+  // Driving through a lock (not starting in one) it gets there: the n′ directions carry it across.
+  for (const preset of ['approach-across-wrist', 'approach-past-head']) {
+    const js = run(preset, { code: selectionOnly });
+    assert.notEqual(js.timeToGoal, null, `${preset}: selection-only ${show(js)}`);
+  }
 });
