@@ -1,5 +1,7 @@
 // Median time per servo tick of the wasm build in Node, for `cargo xtask bench`: many repetitions of
-// 1000 ticks per mode, the median per tick, printed as JSON on the last line.
+// 1000 ticks per mode, the median per tick, printed as JSON on the last line. The `-student` cases run
+// the same gotos with the JavaScript reference student (tests/api/students/reference.mjs) as the lab's
+// controller through `setStudentCode`, against the Rust solution of the plain cases.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -7,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const pkg = process.env.PUMA_LAB_PKG || path.join(root, 'web/pkg');
 const lab = await import(path.join(pkg, 'puma_lab.js'));
+const reference = await import(path.join(root, 'tests/api/students/reference.mjs'));
 lab.initSync({ module: fs.readFileSync(path.join(pkg, 'puma_lab_bg.wasm')) });
 
 const START = [0.3, -0.8, 0.9, 0.5, -0.7, 0.2];
@@ -25,10 +28,11 @@ function start(l, mode) {
   l.setGoal({ position: [0.45, 0.05, 0.55] });
 }
 
-function bench(mode) {
+function bench(mode, code = null, reps = REPS) {
   const l = new lab.Lab();
+  l.setStudentCode(code);
   const samples = [];
-  for (let r = 0; r < REPS + 30; r++) {
+  for (let r = 0; r < reps + 30; r++) {
     if (r % 2 === 0) start(l, mode); // keep it moving toward the goal (2000 ticks), not resting
     const t = process.hrtime.bigint();
     l.step(TICKS);
@@ -41,8 +45,10 @@ function bench(mode) {
 }
 
 const out = {};
-for (const mode of ['float', 'jgoto', 'goto', 'goto-singular']) {
-  out[mode] = bench(mode);
-  console.log(`wasm (Node ${process.version}) ${mode.padEnd(13)} median ${out[mode].median.toFixed(0)} ns/tick (p10 ${out[mode].p10.toFixed(0)}, p90 ${out[mode].p90.toFixed(0)})`);
+const cases = [['float'], ['jgoto'], ['goto'], ['goto-singular'], ['goto', reference], ['goto-singular', reference]];
+for (const [mode, code] of cases) {
+  const name = code ? `${mode}-student` : mode;
+  out[name] = bench(mode, code ?? null, code ? Math.min(REPS, 100) : REPS);
+  console.log(`wasm (Node ${process.version}) ${name.padEnd(21)} median ${out[name].median.toFixed(0)} ns/tick (p10 ${out[name].p10.toFixed(0)}, p90 ${out[name].p90.toFixed(0)})`);
 }
 console.log(JSON.stringify(out));

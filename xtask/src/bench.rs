@@ -72,6 +72,18 @@ pub fn command() -> Result<(), String> {
     println!(
         "(target: goto at most 1000 ns in wasm; goto-singular is goto in all three locks, the singular law)"
     );
+    // The same gotos with the JavaScript reference student as the controller (`setStudentCode`).
+    for mode in ["goto", "goto-singular"] {
+        let key = format!("\"{mode}-student\"");
+        if let Some(student) = number_after(json, &key, "median") {
+            let rust = wasm[MODES.iter().position(|m| *m == mode).expect("a benchmarked mode")];
+            println!(
+                "{mode} with the JS reference student (tests/api/students/reference.mjs): {student:.0} ns/tick, \
+                 {:.0}× the Rust solution's {rust:.0} ns",
+                student / rust
+            );
+        }
+    }
 
     println!(
         "\nxtask: frame budget in headless Chromium (tests/bench/frames.mjs; budget: median ≤ 2 ms, p95 ≤ 4 ms)"

@@ -150,14 +150,6 @@ export const la = Object.freeze({
 /** The number of entries `buildGv` reads; student.rs writes exactly this many, in this order. */
 export const GV_LENGTH = 3 + 6 + 6 + 3 + 9 + 36 + 36 + 6 + 6 + 6 + 7 * 12 + 3 + 3 + 3 + 9 + 5 * 6 + 2 + 6 + 6 + 6 + 3;
 
-function deepFreeze(value) {
-  if (value && typeof value === 'object' && !Object.isFrozen(value)) {
-    Object.freeze(value);
-    for (const key of Object.keys(value)) deepFreeze(value[key]);
-  }
-  return value;
-}
-
 /**
  * `gv`, the read-only snapshot of one tick, from the numbers student.rs packs (`data`, a Float64Array of
  * GV_LENGTH entries). Fields (SI units, base frame; matrices are arrays of rows):
@@ -179,44 +171,56 @@ function deepFreeze(value) {
  * - `la`: the matrix helper above
  */
 export function buildGv(data) {
+  if (data.length !== GV_LENGTH) throw new Error(`buildGv: got ${data.length} numbers, expected ${GV_LENGTH}`);
   let at = 0;
-  const take = (n) => Array.from(data.subarray(at, (at += n)));
+  const { freeze } = Object;
+  // Plain frozen arrays, filled by loops (a typed-array view per field, or a generic deep freeze over
+  // Object.keys, costs several times more per tick).
+  const take = (n) => {
+    const out = new Array(n);
+    for (let i = 0; i < n; i++) out[i] = data[at++];
+    return freeze(out);
+  };
   const one = () => data[at++];
-  const rows = (n, m) => Array.from({ length: n }, () => take(m));
-  const flags = () => ({ head: one() !== 0, elbow: one() !== 0, wrist: one() !== 0 });
-  const triple = () => ({ head: one(), elbow: one(), wrist: one() });
-  const gv = {};
-  gv.t = one();
-  gv.dt = one();
-  gv.tick = one();
-  gv.q = take(6);
-  gv.dq = take(6);
-  gv.x = take(3);
-  gv.R = rows(3, 3);
-  gv.J = rows(6, 6);
-  gv.A = rows(6, 6);
-  gv.b = take(6);
-  gv.G = take(6);
-  gv.dJdq = take(6);
-  gv.frames = Array.from({ length: 7 }, () => ({ R: rows(3, 3), p: take(3) }));
-  gv.singularities = flags();
-  gv.singularityFunctions = triple();
-  gv.goal = { position: take(3), R: rows(3, 3) };
-  gv.kp = take(6);
-  gv.kv = take(6);
-  gv.kpJoint = take(6);
-  gv.kvJoint = take(6);
-  gv.dqMax = take(6);
-  gv.vMax = one();
-  gv.wMax = one();
-  gv.jointLimits = { lower: take(6), upper: take(6) };
-  gv.torqueLimits = take(6);
-  gv.singularityBound = triple();
-  if (at !== GV_LENGTH || data.length !== GV_LENGTH) {
-    throw new Error(`buildGv: read ${at} of ${data.length} numbers, expected ${GV_LENGTH}`);
-  }
-  gv.la = la; // shared by every gv, and already frozen
-  return deepFreeze(gv);
+  const rows = (n, m) => {
+    const out = new Array(n);
+    for (let i = 0; i < n; i++) out[i] = take(m);
+    return freeze(out);
+  };
+  const flags = () => freeze({ head: one() !== 0, elbow: one() !== 0, wrist: one() !== 0 });
+  const triple = () => freeze({ head: one(), elbow: one(), wrist: one() });
+  const t = one();
+  const dt = one();
+  const tick = one();
+  const q = take(6);
+  const dq = take(6);
+  const x = take(3);
+  const R = rows(3, 3);
+  const J = rows(6, 6);
+  const A = rows(6, 6);
+  const b = take(6);
+  const G = take(6);
+  const dJdq = take(6);
+  const frames = new Array(7);
+  for (let i = 0; i < 7; i++) frames[i] = freeze({ R: rows(3, 3), p: take(3) });
+  const singularities = flags();
+  const singularityFunctions = triple();
+  const goal = freeze({ position: take(3), R: rows(3, 3) });
+  const kp = take(6);
+  const kv = take(6);
+  const kpJoint = take(6);
+  const kvJoint = take(6);
+  const dqMax = take(6);
+  const vMax = one();
+  const wMax = one();
+  const jointLimits = freeze({ lower: take(6), upper: take(6) });
+  const torqueLimits = take(6);
+  const singularityBound = triple();
+  return freeze({
+    t, dt, tick, q, dq, x, R, J, A, b, G, dJdq, frames: freeze(frames), singularities, singularityFunctions,
+    goal, kp, kv, kpJoint, kvJoint, dqMax, vMax, wMax, jointLimits, torqueLimits, singularityBound,
+    la, // shared by every gv, and frozen itself
+  });
 }
 
 const OWN_FILE = import.meta.url;
