@@ -29,7 +29,7 @@ use puma_core::settings::Settings;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// The longest one call of a student function may take [ms], wall clock (`performance.now()`). A servo
+/// The longest one call of a student function may take \[ms\], wall clock (`performance.now()`). A servo
 /// tick at 1 kHz has 1 ms of real time, so this is far beyond real time. A garbage collection, the JIT
 /// or a busy machine can stretch one call past it now and then, so the lab stops only when
 /// `SLOW_CALLS_MAX` calls of one function in a row take longer, or one call takes `CALL_HARD_LIMIT_MS`.
@@ -37,7 +37,7 @@ use wasm_bindgen::prelude::*;
 pub const CALL_LIMIT_MS: f64 = 50.0;
 /// Consecutive calls of one function over `CALL_LIMIT_MS` that stop the lab.
 pub const SLOW_CALLS_MAX: u32 = 3;
-/// One call longer than this stops the lab at once [ms].
+/// One call longer than this stops the lab at once \[ms\].
 pub const CALL_HARD_LIMIT_MS: f64 = 1000.0;
 
 /// The longest reason kept in a stop message [characters], so the whole message stays under 300.
@@ -154,7 +154,7 @@ pub struct Values {
 /// own solution gives at the same state (for the editor's "live insight").
 #[derive(Clone, Debug, Serialize)]
 pub struct Insight {
-    /// Simulated time of that tick [s].
+    /// Simulated time of that tick \[s\].
     pub t: f64,
     pub tick: u64,
     pub locks: LocksView,
@@ -199,7 +199,7 @@ pub struct StudentHandler {
     called_this_tick: bool,
     calls: Calls,
     last: Option<Insight>,
-    /// The durations [ms] of the latest calls in a row over `CALL_LIMIT_MS`, per function (selection,
+    /// The durations \[ms\] of the latest calls in a row over `CALL_LIMIT_MS`, per function (selection,
     /// escape, opDynamics).
     slow: [Vec<f64>; 3],
 }
