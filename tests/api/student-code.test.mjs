@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import lab, { pumaModel, assertClose } from './load.mjs';
 import { runPreset } from './students/scenario.mjs';
 import * as reference from './students/reference.mjs';
+import * as referenceBlended from './students/reference-blended.mjs';
 import * as nothing from './students/do-nothing.mjs';
 import * as selectionOnly from './students/selection-only.mjs';
 
@@ -298,6 +299,24 @@ test('the reference student reaches every goal the Rust solution reaches; the sw
     // The handout's law switches at the flags: where the Rust switching law exceeds the limits, so does this.
     if (rust.peak > 1) assert.ok(js.peak > 1, what);
     if (preset === 'far-from-singular') assert.ok(js.peak <= 1, what);
+  }
+});
+
+test('the reference student with a blend in its own opDynamics passes the basic test in every preset and reaches every goal Rust reaches', () => {
+  for (const preset of PRESETS) {
+    const rust = run(preset, {});
+    const js = run(preset, { code: referenceBlended });
+    const what = `${preset}: JS blended reference ${show(js)}; Rust (blended) ${show(rust)}`;
+    assert.equal(js.diverged, false, what);
+    assert.ok(js.peak <= 1, `${what}: the basic test`);
+    if (OUT_OF_REACH.includes(preset)) {
+      assert.equal(js.timeToGoal, null, what);
+      assert.ok(Math.abs(js.positionError - rust.positionError) < 0.01, `${what}: ends within 1 cm of where Rust ends`);
+    } else {
+      assert.notEqual(js.timeToGoal, null, what);
+      assert.ok(js.timeToGoal < rust.timeToGoal + 3, `${what}: at most 3 s later`);
+      assert.ok(js.positionError < 0.005 && js.angleError < 2 * Math.PI / 180, what);
+    }
   }
 });
 

@@ -73,8 +73,12 @@ function turnWithinLimits(gv, i, phi0) {
 }
 
 export function getNonsingularSelection(gv) {
+  return selectionFor(gv, gv.singularities);
+}
+
+/** S for the locks `{ head, elbow, wrist }` (which need not be the flags set now). */
+export function selectionFor(gv, { head, elbow, wrist }) {
   const { la } = gv;
-  const { head, elbow, wrist } = gv.singularities;
   const e = la.eye(3);
   const x1 = column(gv.frames[1].R, 0);
   const y1 = column(gv.frames[1].R, 1);
@@ -95,11 +99,16 @@ export function getNonsingularSelection(gv) {
 }
 
 export function getEscapeTorque(gv, fPrime) {
+  return escapeFor(gv, gv.singularities);
+}
+
+/** Γ0 for the locks `locks` (which need not be the flags set now). */
+export function escapeFor(gv, locks) {
   const { la } = gv;
   const dx = poseError(gv);
   const [dp, dphi] = [dx.slice(0, 3), dx.slice(3)];
   const dq = la.zeros(6);
-  if (gv.singularities.elbow) {
+  if (locks.elbow) {
     // Straighten when the goal is farther from the base than the wrist, else bend.
     const radial = la.dot(dp, normalize(la, gv.x));
     const strength = Math.min(Math.abs(radial) / LINEAR_SCALE, 1);
@@ -121,7 +130,7 @@ export function getEscapeTorque(gv, fPrime) {
     dq[2] += dq3;
     dq[1] -= dq3; // the handout's Δq2 = −Δq3
   }
-  if (gv.singularities.head) {
+  if (locks.head) {
     // Turn q1 until the horizontal part of Δx lies along ±x1 (across y1, the singular direction).
     const x1 = column(gv.frames[1].R, 0);
     const y1 = column(gv.frames[1].R, 1);
@@ -130,7 +139,7 @@ export function getEscapeTorque(gv, fPrime) {
       dq[0] += turnWithinLimits(gv, 0, Math.atan2(across, along)) * Math.min(Math.abs(across) / LINEAR_SCALE, 1);
     }
   }
-  if (gv.singularities.wrist) {
+  if (locks.wrist) {
     // Turn q4 (and q6 back) until the rotation axis of Δx, projected on (x4, y4), lies along ±y4.
     const [x4, y4] = [column(gv.frames[4].R, 0), column(gv.frames[4].R, 1)];
     const [a, b] = [la.dot(dphi, x4), la.dot(dphi, y4)];
@@ -151,19 +160,25 @@ export function getEscapeTorque(gv, fPrime) {
 }
 
 export function opDynamics(gv, fPrime) {
+  if (count(gv) === 0) return plainLaw(gv, fPrime);
+  return singularLaw(gv, fPrime, getNonsingularSelection(gv), getEscapeTorque(gv, fPrime));
+}
+
+/** The plain law τ = A J⁻¹(f′ − J̇q̇) + b + G. */
+export function plainLaw(gv, fPrime) {
   const { la } = gv;
-  const bG = la.add(gv.b, gv.G);
+  return la.add(la.mul(gv.A, la.solve(gv.J, la.sub(fPrime, gv.dJdq))), la.add(gv.b, gv.G));
+}
+
+/** Equations (1)–(3) for the selection S and escape torque Γ0, keeping b and J̇q̇. */
+export function singularLaw(gv, fPrime, S, gamma0) {
+  const { la } = gv;
   const f = la.sub(fPrime, gv.dJdq); // the Coriolis part of ẍ = J q̈ + J̇ q̇
-  if (count(gv) === 0) {
-    return la.add(la.mul(gv.A, la.solve(gv.J, f)), bG);
-  }
-  const S = getNonsingularSelection(gv);
-  const gamma0 = getEscapeTorque(gv, fPrime);
   const Jr = la.mul(S, gv.J); // (1)
   const AinvJrT = la.solve(gv.A, la.transpose(Jr));
   const lambdaR = la.inv(la.mul(Jr, AinvJrT)); // (2)
   const task = la.mul(la.transpose(Jr), la.mul(lambdaR, la.mul(S, f)));
   // (I − J_rᵀ Λ_r J_r A⁻¹) Γ0, with J_r A⁻¹ = (A⁻¹ J_rᵀ)ᵀ (A is symmetric).
   const nullSpace = la.sub(gamma0, la.mul(la.transpose(Jr), la.mul(lambdaR, la.mul(la.transpose(AinvJrT), gamma0))));
-  return la.add(la.add(task, nullSpace), bG); // (3), with b and J̇q̇ kept
+  return la.add(la.add(task, nullSpace), la.add(gv.b, gv.G)); // (3), with b and J̇q̇ kept
 }
