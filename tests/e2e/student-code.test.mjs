@@ -206,7 +206,11 @@ test('the code survives a reload, never runs by itself, and never reaches the pa
     const mine = '// my-own-marker-7319\nexport function getEscapeTorque(gv) {\n  return gv.la.zeros(6);\n}\n';
     await setCode(page, mine);
     await page.evaluate(() => window.lab.loadPreset('head-lock'));
-    await runCode(page);
+    // Run from the editor's keyboard shortcut (Ctrl+Enter), which the page's own shortcuts leave alone.
+    await page.click('[data-editor] .cm-content');
+    await page.keyboard.press('Control+Enter');
+    await page.waitForFunction(() => document.querySelector('[data-code-status]').textContent.startsWith('Running'), null, { timeout: 30_000 });
+    assert.equal(await page.evaluate(() => window.labCode.text()), mine, 'Ctrl+Enter ran the code without editing it');
     assert.equal(await page.evaluate(() => window.lab.state().studentCode.active), true);
     await page.waitForTimeout(500); // the link is rewritten every few frames
     const hash = await page.evaluate(() => decodeURIComponent(window.location.hash));

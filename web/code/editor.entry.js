@@ -5,7 +5,7 @@ import { EditorView, basicSetup } from 'codemirror';
 import { javascript } from '@codemirror/lang-javascript';
 import { oneDark } from '@codemirror/theme-one-dark';
 import { EditorState, StateEffect, StateField } from '@codemirror/state';
-import { Decoration } from '@codemirror/view';
+import { Decoration, keymap } from '@codemirror/view';
 
 /** Sets (a 1-based line number) or clears (null) the line marked as the error's. */
 const markLine = StateEffect.define();
@@ -30,15 +30,16 @@ const errorLine = StateField.define({
 });
 
 /**
- * Creates an editor in `parent` holding `text`; `onChange(text)` is called after each edit.
- * Returns `{ view, text(), setText(text), markLine(line | null), focus() }`.
+ * Creates an editor in `parent` holding `text`; `onChange(text)` is called after each edit, `onRun()` on
+ * Ctrl+Enter (Cmd+Enter on a Mac). Returns `{ view, text(), setText(text), markLine(line | null), focus() }`.
  */
-export function createEditor(parent, text, onChange) {
+export function createEditor(parent, text, onChange, onRun = () => {}) {
   const view = new EditorView({
     parent,
     state: EditorState.create({
       doc: text,
       extensions: [
+        keymap.of([{ key: 'Mod-Enter', run: () => { onRun(); return true; } }]),
         basicSetup,
         javascript(),
         oneDark,

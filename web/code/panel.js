@@ -45,10 +45,10 @@ const storage = {
 };
 
 /** The editor: CodeMirror from the bundle, or a plain textarea when the bundle did not load. */
-async function createEditor(parent, text, onChange) {
+async function createEditor(parent, text, onChange, onRun) {
   try {
     const { createEditor: codeMirror } = await import('../pkg/editor.js');
-    return codeMirror(parent, text, onChange);
+    return codeMirror(parent, text, onChange, onRun);
   } catch (error) {
     console.error('the code editor did not load; using a plain text area', error);
     const area = el('textarea', 'code-fallback');
@@ -56,6 +56,12 @@ async function createEditor(parent, text, onChange) {
     area.spellcheck = false;
     area.setAttribute('aria-label', 'Your code (JavaScript)');
     area.addEventListener('input', () => onChange(area.value));
+    area.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) {
+        e.preventDefault();
+        onRun();
+      }
+    });
     parent.append(area);
     return { text: () => area.value, setText(t) { area.value = t; }, markLine() {}, focus: () => area.focus() };
   }
@@ -102,7 +108,7 @@ export async function mountCode() {
   section.append(el('h2', '', 'Your code'));
   section.append(el('p', 'code-intro', 'Write the handout\'s three functions here (an ES module). Run checks your code in the background first, then the lab uses it in the operational-space modes; a function you leave out is the lab\'s own. Your code is kept in this browser only, never in the page\'s link.'));
   const bar = el('div', 'code-bar');
-  const run = button('Run', 'data-code-run', 'Check your code, then let the lab run it');
+  const run = button('Run', 'data-code-run', 'Check your code, then let the lab run it (Ctrl+Enter in the editor)');
   const stop = button('Stop', 'data-code-stop', 'Back to the lab\'s own solution');
   const revert = button('Revert', 'data-code-revert', 'Replace your code with the starter template');
   stop.disabled = true;
@@ -136,7 +142,7 @@ export async function mountCode() {
   const editor = await createEditor(editorBox, kept ?? template, (text) => {
     clearTimeout(saveTimer);
     saveTimer = setTimeout(() => storage.write(text), 200);
-  });
+  }, () => runCode());
   if (kept === null) storage.write(template);
   // For scripts and the grader: read the code, or replace it (as a paste would; it does not run it).
   window.labCode = {
