@@ -128,12 +128,18 @@ test('a throwing function, a wrong shape and NaN each stop the lab with the bann
       await setCode(page, c.code);
       await runCode(page);
       await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
-      await page.waitForSelector('[data-banner]:not([hidden])', { timeout: 10_000 });
+      // (The code may already have stopped the lab at the reset pose, itself in the wrist lock: wait for
+      // the stop after the preset's reset, shown by the banner.)
+      await page.waitForFunction(() => {
+        const s = window.lab.state();
+        const banner = document.querySelector('[data-banner]');
+        return s.diverged && !banner.hidden && banner.textContent.includes(s.message);
+      }, null, { timeout: 10_000 });
       const banner = await page.textContent('[data-banner]');
       assert.ok(banner.includes(`${c.fn} at tick`), `${c.name}: the banner names ${c.fn}: ${banner}`);
       assert.match(banner, c.fault, `${c.name}: the banner says what was wrong`);
       const state = await page.evaluate(() => window.lab.state());
-      assert.ok(state.diverged && state.studentCode.active, `${c.name}: the lab stopped, the code kept`);
+      assert.ok(state.diverged && state.studentCode.active, `${c.name}: the lab stopped, the code kept: diverged ${state.diverged}, active ${state.studentCode.active}, t ${state.time}, ${state.message}`);
       await page.waitForSelector('[data-code-error]:not([hidden])');
       const shown = await page.textContent('[data-code-error]');
       assert.ok(shown.includes(c.fn), `${c.name}: the editor names the function: ${shown}`);
