@@ -220,6 +220,28 @@ test('calls over 50 ms stop the lab when three in a row are slow; one slow call 
   l.free();
 });
 
+test('code with none of the three functions runs the lab\'s own solution under the handout\'s switching law, bit for bit', () => {
+  for (const preset of ['approach-across-wrist', 'head-elbow', 'approach-past-head']) {
+    const student = new Lab();
+    student.setStudentCode({});
+    student.loadPreset(preset);
+    const switching = new Lab({ singularityBlend: false });
+    switching.loadPreset(preset);
+    for (let k = 0; k < 300; k++) {
+      student.step(10);
+      switching.step(10);
+      const [a, b] = [student.state(), switching.state()];
+      assert.deepEqual([a.q, a.dq, a.tauCommanded], [b.q, b.dq, b.tauCommanded], `${preset} at ${a.time} s`);
+      // The weights say what the law applies: with student code, 1 while a flag is set, else 0.
+      for (const lock of ['head', 'elbow', 'wrist']) {
+        assert.equal(a.singularityWeights[lock], a.singularities[lock] ? 1 : 0, `${preset} ${lock} at ${a.time} s`);
+      }
+    }
+    student.free();
+    switching.free();
+  }
+});
+
 test('a student function that calls back into its own lab gets an error, and the lab stays usable', () => {
   const l = new Lab();
   l.loadPreset('wrist-lock');

@@ -10,6 +10,7 @@ use super::student::{Calls, Insight, student_handler};
 use js_sys::{Array, Object};
 use nalgebra::UnitQuaternion;
 use puma_core::control::Pose;
+use puma_core::control::detection::Weights;
 use puma_core::lab::Lab;
 use puma_core::math::{Joints, Vec3};
 use puma_core::model::kinematics::Kinematics;
@@ -97,7 +98,13 @@ pub fn state_object(lab: &Lab) -> Object {
             force: push.force(&kin, &s.dq, lab.settings().push_stiffness),
         }
     });
-    let (locks, w) = (s.singularities, s.singularity_weights);
+    let (locks, mut w) = (s.singularities, s.singularity_weights);
+    let student = student_handler(lab);
+    if student.is_some() && w != Weights::default() {
+        // Student code switches at the flags (the handout's law), whatever `singularityBlend` says.
+        let on = |flag: bool| if flag { 1.0 } else { 0.0 };
+        w = Weights { head: on(locks.head), elbow: on(locks.elbow), wrist: on(locks.wrist) };
+    }
     to_js(&StateView {
         time: s.time,
         mode: s.mode.name(),
@@ -122,7 +129,7 @@ pub fn state_object(lab: &Lab) -> Object {
         message: &s.message,
         preset: lab.preset(),
         push,
-        student_code: match student_handler(lab) {
+        student_code: match student {
             Some(h) => StudentCodeView { active: true, calls: h.calls(), last: h.last() },
             None => StudentCodeView { active: false, calls: Calls::default(), last: None },
         },
