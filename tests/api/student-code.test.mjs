@@ -158,6 +158,7 @@ const BAD = [
   ['getNonsingularSelection', returning(Array.from({ length: 5 }, () => [1, 0, 0, 0, 0])), /returned 5 rows of 5 numbers; expected 5 rows of 6 numbers/],
   ['getNonsingularSelection', (gv) => [...gv.la.eye(6), [0, 0, 0, 0, 0, 1]], /returned 7 rows; expected at most 6 rows of 6 numbers \(n′ = 5 now\)/],
   ['getNonsingularSelection', (gv) => firstRows(gv).flat(), /returned an array of 30 that is not an array of rows; expected an array of rows of 6 numbers \(the handout's S has n′ = 5 rows now\)/],
+  ['getNonsingularSelection', returning(new Array(1e6).fill(0)), /returned an array of 1000000 that is not an array of rows/],
   ['getNonsingularSelection', returning([[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0]]), /returned 2 rows of 6, 5 numbers; expected 2 rows of 6 numbers/],
   ['getNonsingularSelection', (gv) => { const s = firstRows(gv); s[2][3] = NaN; return s; }, /returned NaN at row 2, column 3; expected finite numbers/],
   ['getEscapeTorque', returning([0, 0, 0, 0, Infinity, 0]), /returned Infinity at \[4\]; expected finite numbers/],

@@ -164,7 +164,8 @@ export const GV_LENGTH = 3 + 6 + 6 + 3 + 9 + 36 + 36 + 6 + 6 + 6 + 7 * 12 + 3 + 
  * - `singularities`: `{ head, elbow, wrist }`, the lock flags the lab has set this tick
  * - `singularityFunctions`: `{ head, elbow, wrist }` = a2c2 + a3c23 + d4s23 [m], d4c3 − a3s3 [m], s5
  * - `singularityBound`: `{ head, elbow, wrist }`, the bounds the flags are set below (same units)
- * - `goal`: `{ position [m], R (3×3) }`, the pose the mode steers to
+ * - `goal`: `{ position [m], R (3×3) }`, the pose the mode steers to: the goal in `goto` and `track` (its
+ *   end, not the moving point of the trajectory), the pose captured on entering `hold`
  * - `kp`, `kv`: the operational-space gains (6: x, y, z, rx, ry, rz); `kpJoint`, `kvJoint`, `dqMax` [rad/s] (6)
  * - `vMax` [m/s], `wMax` [rad/s]: the goto's velocity limits
  * - `jointLimits`: `{ lower [6], upper [6] }` [rad]; `torqueLimits` [N·m] (6)
@@ -280,11 +281,12 @@ function sixNumbers(v) {
 function selectionRows(v, nPrime) {
   const expected = `expected an array of rows of 6 numbers (the handout's S has n′ = ${nPrime} rows now)`;
   if (!Array.isArray(v)) return `returned ${kind(v)}; ${expected}`;
-  if (!v.every((row) => Array.isArray(row) || row instanceof Float64Array)) {
-    return `returned an array of ${v.length} that is not an array of rows; ${expected}`;
-  }
+  const isRow = (row) => Array.isArray(row) || row instanceof Float64Array;
   const count = (n) => `${n} ${n === 1 ? 'row' : 'rows'}`;
-  if (v.length > 6) return `returned ${count(v.length)}; expected at most 6 rows of 6 numbers (n′ = ${nPrime} now)`;
+  if (v.length > 6 && isRow(v[0])) {
+    return `returned ${count(v.length)}; expected at most 6 rows of 6 numbers (n′ = ${nPrime} now)`;
+  }
+  if (v.length > 6 || !v.every(isRow)) return `returned an array of ${v.length} that is not an array of rows; ${expected}`;
   const widths = [...new Set(v.map((row) => row.length))];
   if (widths.some((w) => w !== 6)) {
     return `returned ${count(v.length)} of ${widths.join(', ')} numbers; expected ${count(v.length)} of 6 numbers`;
