@@ -158,6 +158,7 @@ const BAD = [
   ['getNonsingularSelection', returning(Array.from({ length: 5 }, () => [1, 0, 0, 0, 0])), /returned 5 rows of 5 numbers; expected 5 rows of 6 numbers/],
   ['getNonsingularSelection', (gv) => [...gv.la.eye(6), [0, 0, 0, 0, 0, 1]], /returned 7 rows; expected at most 6 rows of 6 numbers \(n′ = 5 now\)/],
   ['getNonsingularSelection', (gv) => firstRows(gv).flat(), /returned an array of 30 that is not an array of rows; expected an array of rows of 6 numbers \(the handout's S has n′ = 5 rows now\)/],
+  ['getNonsingularSelection', returning(new Array(1e6).fill(0)), /returned an array of 1000000 that is not an array of rows/],
   ['getNonsingularSelection', returning([[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0]]), /returned 2 rows of 6, 5 numbers; expected 2 rows of 6 numbers/],
   ['getNonsingularSelection', (gv) => { const s = firstRows(gv); s[2][3] = NaN; return s; }, /returned NaN at row 2, column 3; expected finite numbers/],
   ['getEscapeTorque', returning([0, 0, 0, 0, Infinity, 0]), /returned Infinity at \[4\]; expected finite numbers/],
@@ -218,6 +219,28 @@ test('calls over 50 ms stop the lab when three in a row are slow; one slow call 
   l.loadPreset('head-lock');
   assert.equal(l.step(100), 100);
   l.free();
+});
+
+test('code with none of the three functions runs the lab\'s own solution under the handout\'s switching law, bit for bit', () => {
+  for (const preset of ['approach-across-wrist', 'head-elbow', 'approach-past-head']) {
+    const student = new Lab();
+    student.setStudentCode({});
+    student.loadPreset(preset);
+    const switching = new Lab({ singularityBlend: false });
+    switching.loadPreset(preset);
+    for (let k = 0; k < 300; k++) {
+      student.step(10);
+      switching.step(10);
+      const [a, b] = [student.state(), switching.state()];
+      assert.deepEqual([a.q, a.dq, a.tauCommanded], [b.q, b.dq, b.tauCommanded], `${preset} at ${a.time} s`);
+      // The weights say what the law applies: with student code, 1 while a flag is set, else 0.
+      for (const lock of ['head', 'elbow', 'wrist']) {
+        assert.equal(a.singularityWeights[lock], a.singularities[lock] ? 1 : 0, `${preset} ${lock} at ${a.time} s`);
+      }
+    }
+    student.free();
+    switching.free();
+  }
 });
 
 test('a student function that calls back into its own lab gets an error, and the lab stays usable', () => {
