@@ -149,6 +149,10 @@ test('a throwing function, a wrong shape and NaN each stop the lab with the bann
         return line ? [...document.querySelectorAll('[data-editor] .cm-line')].indexOf(line) : -1;
       });
       assert.equal(marked, c.line - 1, `${c.name}: the editor marks line ${c.line}`);
+      if (c === cases[0]) {
+        await page.evaluate(() => document.querySelector('[data-code-section]').scrollIntoView());
+        await screenshot(page, 'student-code-fault');
+      }
     }
     // The module stays usable: a reset keeps the code (which stops the lab again in the lock); Stop
     // returns to the lab's solution, and the banner's Reset runs it.
