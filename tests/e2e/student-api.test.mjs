@@ -24,7 +24,8 @@ test('student code runs in the page; a throwing function shows in the banner; nu
     const running = await page.evaluate(() => window.lab.state());
     assert.equal(running.diverged, false, running.message);
     assert.equal(running.studentCode.active, true);
-    // A bug: the page keeps drawing, the lab stops, the banner names the function, tick and line.
+    // A bug: the page keeps drawing, the lab stops, the banner names the function, tick and line. The
+    // preset is loaded after the code, so the arm is inside its locks when the function is first called.
     await page.evaluate(() => {
       window.lab.setStudentCode({
         getEscapeTorque(gv) {
@@ -32,6 +33,7 @@ test('student code runs in the page; a throwing function shows in the banner; nu
           return gv.la.zeros(6);
         },
       });
+      window.lab.loadPreset('ready-all-three');
     });
     await page.waitForFunction(() => window.lab.state().diverged);
     const { message } = await page.evaluate(() => window.lab.state());
