@@ -9,6 +9,7 @@ pub mod comparison;
 pub mod control;
 pub mod error;
 pub mod gizmo;
+pub mod grading;
 pub mod lab;
 pub mod math;
 pub mod model;
