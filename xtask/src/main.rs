@@ -1,5 +1,5 @@
 //! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios [--check]
-//! | links | doc-units | help`.
+//! | grade FILE.js [--json OUT] [--seed N] | links | doc-units | help`.
 //!
 //! Everything a fresh machine of this project's kind lacks is installed on first use, right before the
 //! first step that needs it: the wasm target, wasm-bindgen-cli of the exact version in Cargo.lock, the npm
@@ -10,6 +10,7 @@
 mod bench;
 mod build;
 mod doc_units;
+mod grade;
 mod links;
 mod scenarios;
 mod serve;
@@ -31,6 +32,12 @@ usage: cargo xtask <command>
   bench                 time the servo tick natively (criterion) and in wasm (Node); energy drift
   scenarios             run every preset with handling on and off; write the table into README.md
             [--check]   compare README.md's table with a fresh run instead; fail with the differences
+  grade FILE.js         grade a student's ES module (any of getNonsingularSelection, getEscapeTorque,
+                        opDynamics) on the grading suite in Node and print the table; --own-solution
+                        instead of FILE grades the lab's own
+        [--json OUT]    also write Gradescope's results.json to OUT
+        [--seed N]      the seed of the random scenarios (default 1); [--random N] per lock set (default
+                        2, at most 20); [--timeout S] per scenario (default 30)
   doc-units             escape the unit brackets ([m], [rad], ...) of doc comments that rustdoc reads as
                         broken intra-doc links, until `cargo doc` passes with warnings denied
   links                 check that every link of README.md and docs/*.md resolves inside the repository
@@ -55,6 +62,7 @@ fn main() -> ExitCode {
         Some("links") => links::command(),
         Some("doc-units") => doc_units::command(),
         Some("scenarios") => scenarios::command(&args[1..]),
+        Some("grade") => grade::command(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())

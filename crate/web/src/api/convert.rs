@@ -73,7 +73,7 @@ fn typed_array_name(value: &JsValue) -> Option<String> {
 }
 
 /// `Array.isArray(value)`; reading a revoked Proxy is an error naming `arg`.
-fn is_array(arg: &'static str, value: &JsValue) -> Result<bool, InputError> {
+pub fn is_array(arg: &'static str, value: &JsValue) -> Result<bool, InputError> {
     try_is_array(value).map_err(|thrown| unreadable(arg, None, &thrown))
 }
 

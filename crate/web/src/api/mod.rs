@@ -4,6 +4,7 @@
 //! starts with the function's name and names the argument and what was allowed.
 
 pub mod convert;
+pub mod grading;
 pub mod lab;
 pub mod model;
 pub mod settings;
