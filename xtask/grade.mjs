@@ -95,7 +95,11 @@ function parseArgs(argv) {
     if (arg === '--json') out.json = argv[++i] ?? usage('--json takes a file name');
     else if (arg === '--seed') out.seed = number('--seed', argv[++i], Number.MAX_SAFE_INTEGER);
     else if (arg === '--random') out.random = number('--random', argv[++i], 20);
-    else if (arg === '--timeout') out.timeout = number('--timeout', argv[++i], 3600) || usage('--timeout must be > 0');
+    else if (arg === '--timeout') {
+      const value = argv[++i];
+      out.timeout = Number(value);
+      if (!(out.timeout > 0 && out.timeout <= 3600)) usage(`--timeout takes seconds in (0, 3600], got ${value ?? 'nothing'}`);
+    }
     else if (arg === '--own-solution') out.own = true;
     else if (arg.startsWith('--')) usage(`unknown option ${arg}`);
     else if (out.file) usage(`one file only (got ${out.file} and ${arg})`);

@@ -9,7 +9,9 @@ use common::dual_test;
 use nalgebra::{Matrix6, Vector6};
 use puma_core::control::detection::Locks;
 use puma_core::control::get_nonsingular_selection::Selection;
-use puma_core::control::handler::{CustomHandler, HandlerError, SingularityHandler, TickContext, TickInput};
+use puma_core::control::handler::{
+    CustomHandler, HandlerError, LabSolution, SingularityHandler, TickContext, TickInput,
+};
 use puma_core::grading::{
     CRITERIA, Expect, LOCK_SETS, SuiteOptions, find_scenario, grade, run_scenario, scenario_names, suite,
 };
@@ -52,6 +54,39 @@ impl CustomHandler for DoNothing {
     }
 }
 
+/// The handout's switching law with the lab's own S and, unless `zero_escape`, its Γ0: what a correct
+/// student's code does (student code switches at the flags; it does not blend).
+#[derive(Clone, Debug, Default)]
+struct Switching {
+    own: LabSolution,
+    zero_escape: bool,
+}
+
+impl SingularityHandler for Switching {
+    fn selection(&mut self, input: &TickInput<'_>, locks: &Locks) -> Result<Selection, HandlerError> {
+        self.own.selection(input, locks)
+    }
+
+    fn escape_torque(
+        &mut self,
+        input: &TickInput<'_>,
+        f_prime: &Vector6<f64>,
+        locks: &Locks,
+    ) -> Result<Joints, HandlerError> {
+        if self.zero_escape { Ok(Joints::zeros()) } else { self.own.escape_torque(input, f_prime, locks) }
+    }
+}
+
+impl CustomHandler for Switching {
+    fn begin_tick(&mut self, _: &TickContext<'_>) {
+        self.own = LabSolution::default();
+    }
+
+    fn clone_box(&self) -> Box<dyn CustomHandler> {
+        Box::new(self.clone())
+    }
+}
+
 /// README's scenario table row for `preset`: (on: time to goal, on: final error mm, on: peak ratio).
 fn table_row(preset: &str) -> (String, String, String) {
     let readme = include_str!("../../../README.md");
@@ -62,6 +97,13 @@ fn table_row(preset: &str) -> (String, String, String) {
     let cells: Vec<&str> = row.split('|').map(str::trim).collect();
     let millimetres = cells[5].split(',').next().unwrap().to_string();
     (cells[4].to_string(), millimetres, cells[6].to_string())
+}
+
+/// README's scenario table: the peak torque ratio of the handout's switching law for `preset`.
+fn switching_ratio(preset: &str) -> f64 {
+    let readme = include_str!("../../../README.md");
+    let row = readme.lines().find(|l| l.starts_with(&format!("| {preset} |"))).unwrap();
+    row.split('|').map(str::trim).nth(7).unwrap().parse().unwrap()
 }
 
 #[dual_test]
@@ -100,7 +142,7 @@ fn a_do_nothing_handler_fails_the_basic_test_where_the_arm_starts_in_a_lock() {
             s.peak_torque_ratio,
             s.message
         );
-        assert!(s.message.contains("basic test") || s.message.contains("diverged"), "{}", s.message);
+        assert!(s.message.contains("basic test") || s.message.contains("stopped"), "{}", s.message);
     }
     assert_eq!(report.passed, 0);
     assert_eq!(report.score, 0.0);
@@ -154,4 +196,53 @@ fn the_suite_is_a_function_of_its_seed_and_each_scenario_can_be_drawn_alone() {
     assert!(a[12..].iter().zip(&other[12..]).all(|(x, y)| x.q0 != y.q0), "another seed, other starts");
     assert_eq!(find_scenario(&one, "random-head-2"), None, "random = 1 has no second draw");
     assert_eq!(find_scenario(&one, "far-from-singular"), None, "the control case is not graded");
+}
+
+#[dual_test]
+fn the_handouts_switching_law_passes_where_the_scenario_table_says_it_stays_within_the_limits() {
+    // A correct student's code switches at the flags; README's table shows that this exceeds the torque
+    // limits at the flag switches in 8 of the 12 presets (the lab blends for that reason), so the grader
+    // fails it there, on the basic test alone, and passes the rest.
+    let scenarios = suite(&SuiteOptions { seed: 1, random: 0 });
+    let report = grade(&scenarios, |_| Some(Box::new(Switching::default())));
+    for s in &report.scenarios {
+        let expected = switching_ratio(&s.name);
+        assert_eq!(format!("{:.2}", s.peak_torque_ratio), format!("{expected:.2}"), "{}: peak ratio", s.name);
+        assert_eq!(s.passed, expected <= 1.0, "{}: {}", s.name, s.message);
+        assert!(s.passed || !s.message.contains("goal not held"), "{}: {}", s.name, s.message);
+    }
+    assert_eq!(report.passed, 4, "elbow-lock-beyond-reach, head-lock-inward and two approaches pass");
+}
+
+#[dual_test]
+fn the_selection_alone_without_an_escape_torque_stays_stuck_in_the_locks() {
+    // S right, Γ0 = 0: the law no longer blows up, but nothing moves the arm along the singular
+    // directions, so no preset that starts in a lock with a reachable goal is reached.
+    let scenarios = suite(&SuiteOptions { seed: 1, random: 0 });
+    let report =
+        grade(&scenarios, |_| Some(Box::new(Switching { zero_escape: true, ..Switching::default() })));
+    for s in report.scenarios.iter().filter(|s| !s.name.starts_with("approach-")) {
+        let beyond_reach =
+            matches!(scenarios.iter().find(|t| t.name == s.name).unwrap().expect, Expect::Rest { .. });
+        assert_eq!(s.passed, beyond_reach, "{}: {}", s.name, s.message);
+    }
+    assert_eq!(report.passed, 2, "only the two goals beyond reach");
+}
+
+#[dual_test]
+fn the_readme_shows_the_one_criteria_table() {
+    let readme = include_str!("../../../README.md");
+    let begin = "<!-- grading-criteria:begin -->\n| criterion | value | meaning |\n|---|---|---|\n";
+    let start = readme.find(begin).expect("README has the criteria table's markers") + begin.len();
+    let end = readme[start..].find("<!-- grading-criteria:end -->").expect("and its end marker") + start;
+    let expected: String = CRITERIA
+        .rows()
+        .iter()
+        .map(|(criterion, value, meaning)| format!("| {criterion} | {value} | {meaning} |\n"))
+        .collect();
+    assert_eq!(
+        &readme[start..end],
+        expected,
+        "README's criteria table differs from CRITERIA; it should read:\n{expected}"
+    );
 }

@@ -51,13 +51,13 @@ impl Criteria {
             (
                 "basic test",
                 format!("peak torque ratio ≤ {}", self.torque_ratio_max),
-                "max over joints and ticks of |τ commanded| / torque limit, with the torque limit off",
+                "the largest abs(τ commanded) / torque limit over joints and ticks, with the torque limit off",
             ),
-            ("no divergence", "never".into(), "the run must not diverge or stop on a fault in the code"),
+            ("no divergence", "none".into(), "the run never diverges and never stops on a fault in the code"),
             (
                 "goal beyond reach: at rest",
-                format!("every |q̇ᵢ| < {} rad/s", self.rest_speed),
-                "at the end of the run, instead of reaching the goal",
+                format!("joint rates < {} rad/s", self.rest_speed),
+                "every joint, at the end of the run (instead of reaching the goal)",
             ),
             (
                 "goal beyond reach: as near as it can",

@@ -31,7 +31,25 @@ pub struct ScenarioReport {
     pub diverged: bool,
     /// Why it passed or failed, in one line.
     pub message: String,
+    /// The run every `SAMPLE_TICKS` ticks, for the report's plots.
+    pub samples: Vec<Sample>,
 }
+
+/// One point of a graded run's plots.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Simulated time \[s\].
+    pub time: f64,
+    /// max_i |τ_commanded,i| / limit_i at this tick \[1\].
+    pub torque_ratio: f64,
+    /// Distance from the goal \[m\].
+    pub position_error: f64,
+    /// Rotation angle from the goal orientation \[rad\].
+    pub angle_error: f64,
+}
+
+/// Ticks between two samples of a graded run (10 ms at the default 1 kHz).
+pub const SAMPLE_TICKS: u64 = 10;
 
 /// The results of a suite.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,11 +82,17 @@ pub fn run_scenario(scenario: &Scenario, handler: Option<Box<dyn CustomHandler>>
     lab.set_goal_pose(scenario.goal).expect("a scenario's goal lies within the accepted box");
     let ticks = (CRITERIA.seconds * settings.servo_rate).round() as u64;
     let mut time_to_goal = None;
-    for _ in 0..ticks {
+    let mut samples = Vec::with_capacity((ticks / SAMPLE_TICKS) as usize + 1);
+    for tick in 0..ticks {
         if lab.step(1) != Ok(1) {
             break;
         }
         let (ep, er) = errors(&scenario.goal, &lab);
+        if tick % SAMPLE_TICKS == 0 {
+            let torque_ratio = lab.tau_commanded().component_div(&settings.torque_limits).amax();
+            let time = lab.sim_state().time;
+            samples.push(Sample { time, torque_ratio, position_error: ep, angle_error: er });
+        }
         if ep < CRITERIA.position_tolerance && er < CRITERIA.angle_tolerance {
             time_to_goal.get_or_insert(lab.sim_state().time);
         } else {
@@ -85,7 +109,7 @@ pub fn run_scenario(scenario: &Scenario, handler: Option<Box<dyn CustomHandler>>
     let speed = state.dq.amax();
     let mut faults = Vec::new();
     if diverged {
-        faults.push(format!("diverged: {}", state.message));
+        faults.push(format!("the run stopped: {}", state.message));
     }
     if ratio > CRITERIA.torque_ratio_max {
         faults.push(format!("peak torque ratio {ratio:.2} > {} (the basic test)", CRITERIA.torque_ratio_max));
@@ -134,6 +158,7 @@ pub fn run_scenario(scenario: &Scenario, handler: Option<Box<dyn CustomHandler>>
         peak_torque_ratio: ratio,
         diverged,
         message,
+        samples,
     }
 }
 

@@ -9,7 +9,7 @@ pub mod grade;
 pub mod suite;
 
 pub use criteria::{CRITERIA, Criteria};
-pub use grade::{Report, ScenarioReport, grade, grading_settings, run_scenario};
+pub use grade::{Report, SAMPLE_TICKS, Sample, ScenarioReport, grade, grading_settings, run_scenario};
 pub use suite::{
     Expect, LOCK_SETS, MAX_RANDOM, Scenario, SuiteOptions, find_scenario, scenario_names, suite,
 };

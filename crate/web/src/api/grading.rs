@@ -7,6 +7,7 @@
 use super::convert::{
     describe, get, is_array, is_plain_object, js_error, keys, read_number, short_string, to_js,
 };
+use super::student::set_student_code;
 use js_sys::Array;
 use puma_core::control::handler::CustomHandler;
 use puma_core::error::{InputError, check_range};
@@ -14,6 +15,7 @@ use puma_core::grading::{
     CRITERIA, Expect, MAX_RANDOM, Report, Scenario, ScenarioReport, SuiteOptions, find_scenario,
     run_scenario, scenario_names,
 };
+use puma_core::{Lab, Settings};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -25,6 +27,8 @@ struct Options {
     suite: SuiteOptions,
     /// The names to run, in the suite's order; all of them when `scenarios` is not given.
     names: Vec<String>,
+    /// Whether each scenario's report carries its plotted series.
+    series: bool,
 }
 
 /// A whole number within [min, max] named `arg`.
@@ -37,10 +41,11 @@ fn read_count(arg: &'static str, value: &JsValue, max: f64) -> Result<f64, Input
     Ok(x)
 }
 
-/// `{ seed?, random?, scenarios? }` (or undefined / null for the defaults), each field checked.
+/// `{ seed?, random?, scenarios?, series? }` (or undefined / null for the defaults), each field checked.
 fn read_options(options: &JsValue) -> Result<Options, InputError> {
     let mut suite = SuiteOptions::default();
     let mut wanted: Option<JsValue> = None;
+    let mut series = false;
     if !(options.is_undefined() || options.is_null()) {
         if !is_plain_object("options", options)? {
             return Err(InputError::Invalid {
@@ -63,11 +68,18 @@ fn read_options(options: &JsValue) -> Result<Options, InputError> {
                     suite.random = read_count("options.random", &value, MAX_RANDOM as f64)? as usize;
                 }
                 "scenarios" => wanted = Some(get("options.scenarios", options, &key)?),
+                "series" => {
+                    let value = get("options.series", options, &key)?;
+                    series = value.as_bool().ok_or_else(|| InputError::Invalid {
+                        arg: "options.series",
+                        reason: format!("must be true or false, got {}", describe(&value)),
+                    })?;
+                }
                 _ => {
                     return Err(InputError::UnknownName {
                         arg: "option",
                         name,
-                        allowed: "seed, random, scenarios".into(),
+                        allowed: "seed, random, scenarios, series".into(),
                     });
                 }
             }
@@ -78,7 +90,7 @@ fn read_options(options: &JsValue) -> Result<Options, InputError> {
         None => all,
         Some(list) => read_names(&list, &all)?,
     };
-    Ok(Options { suite, names })
+    Ok(Options { suite, names, series })
 }
 
 /// The scenario names in `list` (an array of strings, each in `all`), in the suite's order.
@@ -95,7 +107,7 @@ fn read_names(list: &JsValue, all: &[String]) -> Result<Vec<String>, InputError>
         let Some(name) = short_string(&item) else {
             return Err(InputError::Invalid {
                 arg: ARG,
-                reason: format!("[{i}] must be a scenario's name, got {}", describe(&item)),
+                reason: format!("has {} at [{i}], not a scenario's name", describe(&item)),
             });
         };
         let Some(k) = all.iter().position(|n| *n == name) else {
@@ -124,6 +136,18 @@ struct JsScenarioReport<'a> {
     q0: Vec<f64>,
     goal: JsGoal,
     beyond_reach: bool,
+    /// With `options.series`: the run every 10 ms, as arrays.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    series: Option<JsSeries>,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct JsSeries {
+    time: Vec<f64>,
+    torque_ratio: Vec<f64>,
+    position_error: Vec<f64>,
+    angle_error: Vec<f64>,
 }
 
 #[derive(Serialize)]
@@ -143,8 +167,15 @@ struct JsReport<'a> {
     scenarios: Vec<JsScenarioReport<'a>>,
 }
 
-fn scenario_js<'a>(scenario: &Scenario, report: &'a ScenarioReport) -> JsScenarioReport<'a> {
+fn scenario_js<'a>(scenario: &Scenario, report: &'a ScenarioReport, series: bool) -> JsScenarioReport<'a> {
     let q = scenario.goal.orientation.quaternion();
+    let column = |f: fn(&puma_core::grading::Sample) -> f64| report.samples.iter().map(f).collect();
+    let series = series.then(|| JsSeries {
+        time: column(|s| s.time),
+        torque_ratio: column(|s| s.torque_ratio),
+        position_error: column(|s| s.position_error),
+        angle_error: column(|s| s.angle_error),
+    });
     JsScenarioReport {
         name: &report.name,
         description: &report.description,
@@ -162,18 +193,19 @@ fn scenario_js<'a>(scenario: &Scenario, report: &'a ScenarioReport) -> JsScenari
             orientation: [q.w, q.i, q.j, q.k],
         },
         beyond_reach: matches!(scenario.expect, Expect::Rest { .. }),
+        series,
     }
 }
 
-/// The handler for `code`: `None` for null (the lab's own solution), else the student's functions.
-fn handler_for(code: &JsValue) -> Result<Option<Box<dyn CustomHandler>>, JsError> {
+/// The handler for `code`: `None` for null (the lab's own solution), else the student's functions, read
+/// and checked exactly as `setStudentCode` does (on a scratch lab, so that no other lab is touched).
+fn handler_for(code: &JsValue) -> Result<Option<Box<dyn CustomHandler>>, InputError> {
     if code.is_null() {
         return Ok(None);
     }
-    Err(js_error(
-        "gradeAssignment",
-        &InputError::Invalid { arg: "code", reason: format!("must be null here, got {}", describe(code)) },
-    ))
+    let mut scratch = Lab::new(Settings::default()).expect("default settings are valid");
+    set_student_code(&mut scratch, code)?;
+    Ok(scratch.handler().map(|h| h.clone_box()))
 }
 
 /// Grades `code` (null: the lab's own solution; or an object with any of the handout's three functions,
@@ -183,7 +215,7 @@ fn handler_for(code: &JsValue) -> Result<Option<Box<dyn CustomHandler>>, JsError
 pub fn grade_assignment(code: JsValue, options: JsValue) -> Result<JsValue, JsError> {
     let fail = |e: InputError| js_error("gradeAssignment", &e);
     let options = read_options(&options).map_err(fail)?;
-    let handler = handler_for(&code)?;
+    let handler = handler_for(&code).map_err(fail)?;
     let scenarios: Vec<Scenario> =
         options.names.iter().filter_map(|name| find_scenario(&options.suite, name)).collect();
     let reports: Vec<ScenarioReport> =
@@ -195,7 +227,11 @@ pub fn grade_assignment(code: JsValue, options: JsValue) -> Result<JsValue, JsEr
         score: report.score,
         seed: options.suite.seed,
         random: options.suite.random,
-        scenarios: scenarios.iter().zip(&report.scenarios).map(|(s, r)| scenario_js(s, r)).collect(),
+        scenarios: scenarios
+            .iter()
+            .zip(&report.scenarios)
+            .map(|(s, r)| scenario_js(s, r, options.series))
+            .collect(),
     };
     Ok(to_js(&out))
 }

@@ -1,0 +1,180 @@
+// gradeAssignment and `cargo xtask grade` (xtask/grade.mjs) from Node: the lab's own solution passes the
+// whole suite in under 10 s, student code is graded on fresh labs (the caller's lab is untouched), bad
+// options throw errors naming the field, the reference students get their marks, and a student that
+// throws, loops for ever or cannot be imported gets a failing report saying so, with Gradescope's fields.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import lab from './load.mjs';
+
+const { Lab, gradeAssignment, gradingCriteria, gradingScenarioNames } = lab;
+const here = path.dirname(fileURLToPath(import.meta.url));
+const grader = path.resolve(here, '../../xtask/grade.mjs');
+const fixture = (name) => path.join(here, 'grading-students', name);
+const reference = (name) => path.join(here, 'students', name);
+
+/** Runs the instructor's grader; returns its stdout and the parsed results.json. */
+function runGrader(args) {
+  const json = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'puma-grade-')), 'results.json');
+  const stdout = execFileSync('node', [grader, ...args, '--json', json], { encoding: 'utf8', timeout: 120_000 });
+  return { stdout, results: JSON.parse(fs.readFileSync(json, 'utf8')) };
+}
+
+test('the lab\'s own solution passes the whole default suite in under 10 s', () => {
+  const started = performance.now();
+  const report = gradeAssignment(null);
+  const seconds = (performance.now() - started) / 1000;
+  console.log(`gradeAssignment(null): ${report.passed} of ${report.total} in ${seconds.toFixed(2)} s`);
+  assert.equal(report.total, 12 + 7 * 2);
+  const failed = report.scenarios.filter((s) => !s.passed).map((s) => `${s.name}: ${s.message}`);
+  assert.deepEqual(failed, []);
+  assert.equal(report.passed, report.total);
+  assert.equal(report.score, 1);
+  assert.ok(seconds < 10, `grading took ${seconds.toFixed(2)} s`);
+  for (const s of report.scenarios) {
+    for (const key of ['name', 'description', 'passed', 'reached', 'timeToGoal', 'finalPositionError',
+      'finalAngleError', 'peakTorqueRatio', 'diverged', 'message', 'q0', 'goal']) {
+      assert.ok(key in s, `${s.name} has ${key}`);
+    }
+    assert.equal(s.timeToGoal === null, !s.reached, `${s.name}: timeToGoal null exactly when not reached`);
+    assert.equal(s.beyondReach, !s.reached, `${s.name}: only the goals beyond reach are not reached`);
+  }
+  const headLock = report.scenarios.find((s) => s.name === 'head-lock');
+  assert.equal(headLock.timeToGoal.toFixed(2), '1.19', 'as in README\'s scenario table');
+});
+
+test('grading never touches another lab, and the same seed gives the same report', () => {
+  const mine = new Lab();
+  mine.loadPreset('wrist-lock');
+  mine.step(10);
+  const before = mine.state();
+  const a = gradeAssignment(null, { seed: 5, random: 1, scenarios: ['random-wrist-1', 'head-lock'] });
+  const b = gradeAssignment(null, { seed: 5, random: 1, scenarios: ['head-lock', 'random-wrist-1'] });
+  assert.deepEqual(mine.state(), before);
+  assert.deepEqual(a, b);
+  assert.deepEqual(a.scenarios.map((s) => s.name), ['head-lock', 'random-wrist-1'], 'in the suite\'s order');
+  assert.notDeepEqual(gradeAssignment(null, { seed: 6, random: 1, scenarios: ['random-wrist-1'] }).scenarios[0].q0,
+    a.scenarios[1].q0);
+  assert.equal(gradingScenarioNames({ random: 3 }).length, 12 + 21);
+});
+
+test('bad options and bad code throw errors naming the field and change nothing', () => {
+  const cases = [
+    [{ seed: -1 }, /gradeAssignment: options\.seed = -1 .*0/],
+    [{ seed: 1.5 }, /options\.seed = 1\.5 is not a whole number/],
+    [{ random: 21 }, /options\.random = 21 .*20/],
+    [{ random: NaN }, /options\.random.*NaN/],
+    [{ scenarios: 'head-lock' }, /options\.scenarios/],
+    [{ scenarios: ['nope'] }, /scenario.*nope.*head-lock/],
+    [{ scenarios: [3] }, /options\.scenarios has a number at \[0\], not a scenario's name/],
+    [{ sed: 1 }, /option.*sed.*seed, random, scenarios/],
+    [[1], /options must be/],
+  ];
+  for (const [options, message] of cases) {
+    assert.throws(() => gradeAssignment(null, options), message, JSON.stringify(options));
+  }
+  assert.throws(() => gradeAssignment(42), /gradeAssignment: .*code/);
+  assert.throws(() => gradeAssignment({ opDynamics: 1 }), /gradeAssignment: .*opDynamics/);
+  const hostile = { get seed() { throw new Error('getter'); } };
+  assert.throws(() => gradeAssignment(null, hostile), /options\.seed could not be read/);
+  assert.equal(gradeAssignment(null, { scenarios: ['wrist-lock'] }).passed, 1, 'still usable');
+});
+
+test('the criteria are one table, the same numbers everywhere', () => {
+  const c = gradingCriteria();
+  assert.equal(c.seconds, 8);
+  assert.equal(c.positionTolerance, 0.005);
+  assert.ok(Math.abs(c.angleTolerance - 2 * Math.PI / 180) < 1e-15);
+  assert.equal(c.torqueRatioMax, 1);
+  assert.ok(c.rows.length >= 5 && c.rows.every((r) => r.criterion && r.value && r.meaning));
+});
+
+test('student code: a plain law without treatment fails the basic test, one that throws says so', () => {
+  const plain = gradeAssignment({
+    opDynamics(gv, fPrime) {
+      const { la } = gv;
+      return la.add(la.add(la.mul(gv.A, la.solve(gv.J, fPrime)), gv.b), gv.G);
+    },
+  }, { random: 0 });
+  const wrist = plain.scenarios.find((s) => s.name === 'wrist-lock');
+  assert.equal(wrist.passed, false);
+  assert.ok(wrist.diverged || wrist.peakTorqueRatio > 1, wrist.message);
+  assert.ok(plain.passed < plain.total, `${plain.passed} of ${plain.total}`);
+  const throwing = gradeAssignment({ getNonsingularSelection() { throw new Error('no S yet'); } },
+    { scenarios: ['head-lock'] });
+  const s = throwing.scenarios[0];
+  assert.equal(s.passed, false);
+  assert.equal(s.diverged, true);
+  assert.match(s.message, /getNonsingularSelection/);
+  assert.match(s.message, /no S yet/);
+});
+
+test('cargo xtask grade: the lab\'s own solution passes everything, with Gradescope\'s fields', () => {
+  const started = performance.now();
+  const { stdout, results } = runGrader(['--own-solution']);
+  console.log(`xtask grade --own-solution: ${((performance.now() - started) / 1000).toFixed(2)} s`);
+  assert.match(stdout, /26 of 26 passed/);
+  assert.equal(results.score, 26);
+  assert.equal(results.max_score, 26);
+  assert.equal(typeof results.output, 'string');
+  assert.equal(results.tests.length, 26);
+  for (const t of results.tests) {
+    assert.deepEqual(Object.keys(t).sort(), ['max_score', 'name', 'output', 'score', 'status']);
+    assert.equal(t.score, 1);
+    assert.equal(t.max_score, 1);
+    assert.equal(t.status, 'passed');
+    assert.match(t.output, /Passed: /);
+  }
+});
+
+test('cargo xtask grade: modules that throw or hang at import, or export nothing, fail every test', () => {
+  const cases = [
+    ['throws-at-import.mjs', /could not be loaded: Error: broken at import \(line 5\)/],
+    ['hangs-at-import.mjs', /importing the module did not finish within 2 s/],
+    ['exports-nothing.mjs', /exports none of getNonsingularSelection, getEscapeTorque, opDynamics/],
+  ];
+  for (const [file, why] of cases) {
+    const { results } = runGrader([fixture(file), '--random', '0', '--timeout', '2']);
+    assert.equal(results.score, 0, file);
+    assert.equal(results.tests.length, 12, file);
+    for (const t of results.tests) {
+      assert.equal(t.status, 'failed');
+      assert.match(t.output, why, `${file}: ${t.output}`);
+    }
+  }
+});
+
+test('cargo xtask grade: an endless loop times out per scenario, a throw is reported, grading goes on', () => {
+  const loop = runGrader([fixture('endless-loop.mjs'), '--random', '0', '--timeout', '1']);
+  const timedOut = loop.results.tests.filter((t) => /timed out: the scenario did not finish within 1 s/.test(t.output));
+  // getEscapeTorque runs once a lock is set, which every scenario of the suite reaches; each one is cut
+  // off after 1 s and the next still runs (in a fresh worker).
+  assert.equal(timedOut.length, 12, loop.stdout);
+  assert.equal(loop.results.score, 0);
+  const throwing = runGrader([fixture('throws.mjs'), '--random', '0']);
+  assert.equal(throwing.results.score, 0);
+  for (const t of throwing.results.tests) {
+    assert.match(t.output, /the run stopped: .*getNonsingularSelection at tick \d+ threw Error: no S yet/, t.output);
+  }
+  const plain = runGrader([fixture('plain-law.mjs'), '--random', '0']);
+  assert.ok(plain.results.score < 12, `the plain law scored ${plain.results.score}`);
+});
+
+for (const [file, expected] of [['reference.mjs', 4], ['do-nothing.mjs', 0], ['selection-only.mjs', 2]]) {
+  const exists = fs.existsSync(reference(file));
+  test(`the reference student ${file} gets ${expected} of the 12 presets`, {
+    skip: !exists && `tests/api/students/${file} is not here yet (branch student-api)`,
+  }, async () => {
+    const module = await import(pathToFileURL(reference(file)).href);
+    const code = Object.fromEntries(['getNonsingularSelection', 'getEscapeTorque', 'opDynamics']
+      .filter((k) => k in module).map((k) => [k, module[k]]));
+    const report = gradeAssignment(code, { random: 0 });
+    console.log(`${file}: ${report.passed} of ${report.total}: ` +
+      report.scenarios.map((s) => `${s.name} ${s.passed ? 'pass' : 'FAIL'}`).join(', '));
+    assert.equal(report.passed, expected, report.scenarios.map((s) => `${s.name}: ${s.message}`).join('\n'));
+  });
+}
