@@ -71,7 +71,7 @@ test('bad options and bad code throw errors naming the field and change nothing'
     [{ scenarios: 'head-lock' }, /options\.scenarios/],
     [{ scenarios: ['nope'] }, /scenario.*nope.*head-lock/],
     [{ scenarios: [3] }, /options\.scenarios has a number at \[0\], not a scenario's name/],
-    [{ sed: 1 }, /option.*sed.*seed, random, scenarios/],
+    [{ sed: 1 }, /option.*sed.*seed, random, scenarios, series/],
     [[1], /options must be/],
   ];
   for (const [options, message] of cases) {

@@ -4,17 +4,22 @@
 // on the live arm. "Download report" writes one self-contained HTML file (card, plots as images, settings,
 // code, notes); "CSV of this run" the live plots' series. Every text from the code or the report is set as
 // text, never as HTML.
-import { Lab, gradingCriteria, gradingScenarioNames } from '../pkg/puma_lab.js';
+import { Lab, gradeAssignment, gradingCriteria, gradingScenarioNames } from '../pkg/puma_lab.js';
 
-/** A scenario that has not answered after this long is cut off (code that never returns) [ms]. */
-const SCENARIO_LIMIT_MS = 20000;
+/** A scenario that has not answered after this long is cut off (code that never returns) [ms]; tests
+ *  may shorten it with `window.labGrade.setScenarioLimit(ms)`. */
+let SCENARIO_LIMIT_MS = 20000;
 /** Loading the code in the worker (its top level) may take this long [ms]. */
 const LOAD_LIMIT_MS = 5000;
 const SEED = 1;
 const RANDOM = 2;
 
 const state = { report: null, codeText: null, studentCode: null, timedOut: new Set(), ms: null };
-window.labGrade = { report: () => state.report, lastRunMs: () => state.ms };
+window.labGrade = {
+  report: () => state.report,
+  lastRunMs: () => state.ms,
+  setScenarioLimit: (ms) => { SCENARIO_LIMIT_MS = Math.max(100, Number(ms) || 20000); },
+};
 
 function element(tag, attributes = {}, ...children) {
   const node = document.createElement(tag);
@@ -129,7 +134,7 @@ function renderCard(ui) {
   ui.card.hidden = false;
   ui.card.append(element('p', { class: 'grade-score', text: `Score: ${report.passed} / ${report.total} (${Math.round(report.score * 100)} %)` }));
   const head = element('div', { class: 'grade-row grade-head', 'aria-hidden': 'true' },
-    ...['', 'scenario', 'time to goal', 'final error', 'peak τ ratio'].map((t) => element('span', { text: t })));
+    ...['', 'scenario', 'to goal', 'final error', 'peak τ'].map((t) => element('span', { text: t })));
   ui.card.append(head);
   for (const s of report.scenarios) {
     const row = element('button', {
@@ -150,8 +155,13 @@ function renderCard(ui) {
 /** Loads `scenario` on the live arm, with the student's code when it has some and it returned there. */
 async function watch(scenario, ui) {
   const lab = window.lab;
-  if (!lab || !scenario.q0) return;
+  if (!lab) return;
   try {
+    if (!scenario.q0) {
+      // A scenario cut off in the check has no start in its report: draw it again (the lab's own run).
+      const own = gradeAssignment(null, { seed: SEED, random: RANDOM, scenarios: [scenario.name] }).scenarios[0];
+      Object.assign(scenario, { q0: own.q0, goal: own.goal, description: own.description });
+    }
     if (state.codeText != null && typeof lab.setStudentCode === 'function') {
       if (state.timedOut.has(scenario.name)) {
         ui.status.textContent = `${scenario.name}: your code never returned there in the check, so it runs with the lab's own solution (watching it would freeze the page)`;
