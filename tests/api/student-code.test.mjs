@@ -4,6 +4,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import lab, { pumaModel, assertClose } from './load.mjs';
+import { runPreset } from './students/scenario.mjs';
+import * as reference from './students/reference.mjs';
+import * as referenceBlended from './students/reference-blended.mjs';
+import * as nothing from './students/do-nothing.mjs';
+import * as selectionOnly from './students/selection-only.mjs';
 
 const { Lab } = lab;
 
@@ -151,10 +156,11 @@ const slow = (gv) => {
 const BAD = [
   ['getNonsingularSelection', () => { throw new Error('my bug'); }, /threw Error: my bug \(line \d+\)/],
   ['getNonsingularSelection', returning(Array.from({ length: 5 }, () => [1, 0, 0, 0, 0])), /returned 5 rows of 5 numbers; expected 5 rows of 6 numbers/],
-  ['getNonsingularSelection', (gv) => gv.la.eye(6), /returned 6 rows of 6 numbers; expected 5 rows of 6 numbers/],
-  ['getNonsingularSelection', (gv) => firstRows(gv).flat(), /returned an array of 30 that is not an array of rows/],
+  ['getNonsingularSelection', (gv) => [...gv.la.eye(6), [0, 0, 0, 0, 0, 1]], /returned 7 rows; expected at most 6 rows of 6 numbers \(n′ = 5 now\)/],
+  ['getNonsingularSelection', (gv) => firstRows(gv).flat(), /returned an array of 30 that is not an array of rows; expected an array of rows of 6 numbers \(the handout's S has n′ = 5 rows now\)/],
+  ['getNonsingularSelection', returning(new Array(1e6).fill(0)), /returned an array of 1000000 that is not an array of rows/],
+  ['getNonsingularSelection', returning([[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0]]), /returned 2 rows of 6, 5 numbers; expected 2 rows of 6 numbers/],
   ['getNonsingularSelection', (gv) => { const s = firstRows(gv); s[2][3] = NaN; return s; }, /returned NaN at row 2, column 3; expected finite numbers/],
-  ['getNonsingularSelection', slow, /took \d+ ms; the limit is 50 ms per call/],
   ['getEscapeTorque', returning([0, 0, 0, 0, Infinity, 0]), /returned Infinity at \[4\]; expected finite numbers/],
   ['getEscapeTorque', returning(7), /returned a number; expected an array of 6 numbers/],
   ['getEscapeTorque', returning(undefined), /returned undefined; expected an array of 6 numbers/],
@@ -197,6 +203,46 @@ test('bad student code of every kind stops the lab with the function, tick and f
   l.free();
 });
 
+test('calls over 50 ms stop the lab when three in a row are slow; one slow call (a GC pause) does not', () => {
+  const l = new Lab();
+  l.loadPreset('head-lock');
+  l.setStudentCode(badFrom('getNonsingularSelection', 20, (gv) => (gv.tick === 20 ? slow(gv) : firstRows(gv))));
+  assert.equal(l.step(40), 40, 'one slow call is tolerated');
+  l.loadPreset('head-lock');
+  l.setStudentCode(badFrom('getNonsingularSelection', 20, slow));
+  assert.equal(l.step(20), 20);
+  assert.equal(l.step(100), 2, 'ticks 20 and 21 ran (slow), tick 22 stopped');
+  const s = l.state();
+  assert.equal(s.diverged, true);
+  assert.match(s.message, /^stopped at t = 0\.022 s: getNonsingularSelection at tick 22 took \d+, \d+, \d+ ms in 3 calls in a row; the limit is 50 ms per call$/);
+  l.setStudentCode(null);
+  l.loadPreset('head-lock');
+  assert.equal(l.step(100), 100);
+  l.free();
+});
+
+test('code with none of the three functions runs the lab\'s own solution under the handout\'s switching law, bit for bit', () => {
+  for (const preset of ['approach-across-wrist', 'head-elbow', 'approach-past-head']) {
+    const student = new Lab();
+    student.setStudentCode({});
+    student.loadPreset(preset);
+    const switching = new Lab({ singularityBlend: false });
+    switching.loadPreset(preset);
+    for (let k = 0; k < 300; k++) {
+      student.step(10);
+      switching.step(10);
+      const [a, b] = [student.state(), switching.state()];
+      assert.deepEqual([a.q, a.dq, a.tauCommanded], [b.q, b.dq, b.tauCommanded], `${preset} at ${a.time} s`);
+      // The weights say what the law applies: with student code, 1 while a flag is set, else 0.
+      for (const lock of ['head', 'elbow', 'wrist']) {
+        assert.equal(a.singularityWeights[lock], a.singularities[lock] ? 1 : 0, `${preset} ${lock} at ${a.time} s`);
+      }
+    }
+    student.free();
+    switching.free();
+  }
+});
+
 test('a student function that calls back into its own lab gets an error, and the lab stays usable', () => {
   const l = new Lab();
   l.loadPreset('wrist-lock');
@@ -231,4 +277,97 @@ test('state().studentCode counts the calls since reset and shows the last values
   assert.deepEqual(l.state().studentCode.calls, { getNonsingularSelection: 0, getEscapeTorque: 0, opDynamics: 0 });
   assert.equal(l.state().studentCode.last, null);
   l.free();
+});
+
+// The three reference students (tests/api/students/) on every preset, against the lab's own solution.
+// Each run is 8 s of simulation, looked at every LOOK ticks (time to goal to LOOK ms).
+const LOOK = 5;
+const PRESETS = Lab.presets().map((p) => p.name);
+/** The presets that start inside a lock (the rest start far from one, or approach one). */
+const SINGULAR = ['head-lock', 'elbow-lock-near', 'elbow-lock-beyond-reach', 'head-lock-inward', 'wrist-lock', 'head-elbow', 'head-wrist', 'elbow-wrist', 'ready-all-three'];
+/** Their goals lie beyond reach: no solution reaches them (the README's table: "not reached"). */
+const OUT_OF_REACH = ['elbow-lock-beyond-reach', 'head-lock-inward'];
+const run = (preset, options) => runPreset(Lab, preset, { every: LOOK, ...options });
+const show = (o) => `time ${o.timeToGoal}, error ${(o.positionError * 1000).toFixed(1)} mm ${(o.angleError * 180 / Math.PI).toFixed(1)}°, peak ${o.peak.toFixed(2)}${o.diverged ? `, diverged: ${o.message}` : ''}`;
+const rustSwitching = new Map(PRESETS.map((p) => [p, run(p, { settings: { singularityBlend: false } })]));
+
+test('a student S equal to the lab\'s, with the lab\'s escape, reproduces the Rust switching law to the table\'s digits', () => {
+  for (const preset of PRESETS) {
+    const rust = rustSwitching.get(preset);
+    const js = run(preset, { code: { getNonsingularSelection: reference.getNonsingularSelection } });
+    const what = `${preset}: JS ${show(js)}; Rust ${show(rust)}`;
+    assert.equal(js.diverged, false, what);
+    assert.equal(js.timeToGoal === null, rust.timeToGoal === null, what);
+    if (rust.timeToGoal !== null) assert.ok(Math.abs(js.timeToGoal - rust.timeToGoal) <= 0.01, what);
+    assert.ok(Math.abs(js.positionError - rust.positionError) <= 1e-4, what);
+    assert.ok(Math.abs(js.angleError - rust.angleError) <= 0.1 * Math.PI / 180, what);
+    assert.ok(Math.abs(js.peak - rust.peak) <= 0.01, what);
+  }
+});
+
+test('the reference student reaches every goal the Rust solution reaches; the switching law fails the basic test where Rust\'s does', () => {
+  for (const preset of PRESETS) {
+    const rust = rustSwitching.get(preset);
+    const js = run(preset, { code: reference });
+    const what = `${preset}: JS reference ${show(js)}; Rust switching ${show(rust)}`;
+    assert.equal(js.diverged, false, what);
+    if (OUT_OF_REACH.includes(preset)) {
+      assert.equal(js.timeToGoal, null, what);
+      assert.ok(Math.abs(js.positionError - rust.positionError) < 0.01, `${what}: ends within 1 cm of where Rust ends`);
+    } else {
+      assert.notEqual(js.timeToGoal, null, what);
+      assert.ok(js.timeToGoal < rust.timeToGoal + 3, `${what}: at most 3 s later`);
+      assert.ok(js.positionError < 0.005 && js.angleError < 2 * Math.PI / 180, what);
+    }
+    // The handout's law switches at the flags: where the Rust switching law exceeds the limits, so does this.
+    if (rust.peak > 1) assert.ok(js.peak > 1, what);
+    if (preset === 'far-from-singular') assert.ok(js.peak <= 1, what);
+  }
+});
+
+test('the reference student with a blend in its own opDynamics passes the basic test in every preset and reaches every goal Rust reaches', () => {
+  for (const preset of PRESETS) {
+    const rust = run(preset, {});
+    const js = run(preset, { code: referenceBlended });
+    const what = `${preset}: JS blended reference ${show(js)}; Rust (blended) ${show(rust)}`;
+    assert.equal(js.diverged, false, what);
+    assert.ok(js.peak <= 1, `${what}: the basic test`);
+    if (OUT_OF_REACH.includes(preset)) {
+      assert.equal(js.timeToGoal, null, what);
+      assert.ok(Math.abs(js.positionError - rust.positionError) < 0.01, `${what}: ends within 1 cm of where Rust ends`);
+    } else {
+      assert.notEqual(js.timeToGoal, null, what);
+      assert.ok(js.timeToGoal < rust.timeToGoal + 3, `${what}: at most 3 s later`);
+      assert.ok(js.positionError < 0.005 && js.angleError < 2 * Math.PI / 180, what);
+    }
+  }
+});
+
+test('the do-nothing student (S = I, Γ0 = 0) fails the basic test in every singular preset', () => {
+  for (const preset of SINGULAR) {
+    const off = run(preset, { settings: { singularityHandling: false } });
+    const js = run(preset, { code: nothing });
+    const what = `${preset}: do-nothing ${show(js)}; handling off ${show(off)}`;
+    assert.ok(js.diverged || js.peak > 1, what);
+    assert.ok(Math.abs(js.peak - off.peak) <= 0.01 * off.peak, `${what}: the plain law's peak`);
+  }
+});
+
+test('the selection-only student (Γ0 = 0) keeps within the limits but stays in the lock, type I and type II alike', () => {
+  const stuck = ['head-lock', 'elbow-lock-near', 'wrist-lock', 'head-elbow', 'head-wrist', 'elbow-wrist', 'ready-all-three'];
+  for (const preset of SINGULAR) {
+    const js = run(preset, { code: selectionOnly });
+    const what = `${preset}: selection-only ${show(js)}`;
+    assert.equal(js.diverged, false, what);
+    assert.ok(js.peak <= 1, `${what}: passes the basic test`);
+    if (stuck.includes(preset)) {
+      assert.equal(js.timeToGoal, null, what);
+      assert.ok(js.positionError > 0.05 || js.angleError > 10 * Math.PI / 180, `${what}: far from the goal`);
+    }
+  }
+  // Driving through a lock (not starting in one) it gets there: the n′ directions carry it across.
+  for (const preset of ['approach-across-wrist', 'approach-past-head']) {
+    const js = run(preset, { code: selectionOnly });
+    assert.notEqual(js.timeToGoal, null, `${preset}: selection-only ${show(js)}`);
+  }
 });

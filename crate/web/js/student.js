@@ -150,14 +150,6 @@ export const la = Object.freeze({
 /** The number of entries `buildGv` reads; student.rs writes exactly this many, in this order. */
 export const GV_LENGTH = 3 + 6 + 6 + 3 + 9 + 36 + 36 + 6 + 6 + 6 + 7 * 12 + 3 + 3 + 3 + 9 + 5 * 6 + 2 + 6 + 6 + 6 + 3;
 
-function deepFreeze(value) {
-  if (value && typeof value === 'object' && !Object.isFrozen(value)) {
-    Object.freeze(value);
-    for (const key of Object.keys(value)) deepFreeze(value[key]);
-  }
-  return value;
-}
-
 /**
  * `gv`, the read-only snapshot of one tick, from the numbers student.rs packs (`data`, a Float64Array of
  * GV_LENGTH entries). Fields (SI units, base frame; matrices are arrays of rows):
@@ -172,51 +164,64 @@ function deepFreeze(value) {
  * - `singularities`: `{ head, elbow, wrist }`, the lock flags the lab has set this tick
  * - `singularityFunctions`: `{ head, elbow, wrist }` = a2c2 + a3c23 + d4s23 [m], d4c3 − a3s3 [m], s5
  * - `singularityBound`: `{ head, elbow, wrist }`, the bounds the flags are set below (same units)
- * - `goal`: `{ position [m], R (3×3) }`, the pose the mode steers to
+ * - `goal`: `{ position [m], R (3×3) }`, the pose the mode steers to: the goal in `goto` and `track` (its
+ *   end, not the moving point of the trajectory), the pose captured on entering `hold`
  * - `kp`, `kv`: the operational-space gains (6: x, y, z, rx, ry, rz); `kpJoint`, `kvJoint`, `dqMax` [rad/s] (6)
  * - `vMax` [m/s], `wMax` [rad/s]: the goto's velocity limits
  * - `jointLimits`: `{ lower [6], upper [6] }` [rad]; `torqueLimits` [N·m] (6)
  * - `la`: the matrix helper above
  */
 export function buildGv(data) {
+  if (data.length !== GV_LENGTH) throw new Error(`buildGv: got ${data.length} numbers, expected ${GV_LENGTH}`);
   let at = 0;
-  const take = (n) => Array.from(data.subarray(at, (at += n)));
+  const { freeze } = Object;
+  // Plain frozen arrays, filled by loops (a typed-array view per field, or a generic deep freeze over
+  // Object.keys, costs several times more per tick).
+  const take = (n) => {
+    const out = new Array(n);
+    for (let i = 0; i < n; i++) out[i] = data[at++];
+    return freeze(out);
+  };
   const one = () => data[at++];
-  const rows = (n, m) => Array.from({ length: n }, () => take(m));
-  const flags = () => ({ head: one() !== 0, elbow: one() !== 0, wrist: one() !== 0 });
-  const triple = () => ({ head: one(), elbow: one(), wrist: one() });
-  const gv = {};
-  gv.t = one();
-  gv.dt = one();
-  gv.tick = one();
-  gv.q = take(6);
-  gv.dq = take(6);
-  gv.x = take(3);
-  gv.R = rows(3, 3);
-  gv.J = rows(6, 6);
-  gv.A = rows(6, 6);
-  gv.b = take(6);
-  gv.G = take(6);
-  gv.dJdq = take(6);
-  gv.frames = Array.from({ length: 7 }, () => ({ R: rows(3, 3), p: take(3) }));
-  gv.singularities = flags();
-  gv.singularityFunctions = triple();
-  gv.goal = { position: take(3), R: rows(3, 3) };
-  gv.kp = take(6);
-  gv.kv = take(6);
-  gv.kpJoint = take(6);
-  gv.kvJoint = take(6);
-  gv.dqMax = take(6);
-  gv.vMax = one();
-  gv.wMax = one();
-  gv.jointLimits = { lower: take(6), upper: take(6) };
-  gv.torqueLimits = take(6);
-  gv.singularityBound = triple();
-  if (at !== GV_LENGTH || data.length !== GV_LENGTH) {
-    throw new Error(`buildGv: read ${at} of ${data.length} numbers, expected ${GV_LENGTH}`);
-  }
-  gv.la = la; // shared by every gv, and already frozen
-  return deepFreeze(gv);
+  const rows = (n, m) => {
+    const out = new Array(n);
+    for (let i = 0; i < n; i++) out[i] = take(m);
+    return freeze(out);
+  };
+  const flags = () => freeze({ head: one() !== 0, elbow: one() !== 0, wrist: one() !== 0 });
+  const triple = () => freeze({ head: one(), elbow: one(), wrist: one() });
+  const t = one();
+  const dt = one();
+  const tick = one();
+  const q = take(6);
+  const dq = take(6);
+  const x = take(3);
+  const R = rows(3, 3);
+  const J = rows(6, 6);
+  const A = rows(6, 6);
+  const b = take(6);
+  const G = take(6);
+  const dJdq = take(6);
+  const frames = new Array(7);
+  for (let i = 0; i < 7; i++) frames[i] = freeze({ R: rows(3, 3), p: take(3) });
+  const singularities = flags();
+  const singularityFunctions = triple();
+  const goal = freeze({ position: take(3), R: rows(3, 3) });
+  const kp = take(6);
+  const kv = take(6);
+  const kpJoint = take(6);
+  const kvJoint = take(6);
+  const dqMax = take(6);
+  const vMax = one();
+  const wMax = one();
+  const jointLimits = freeze({ lower: take(6), upper: take(6) });
+  const torqueLimits = take(6);
+  const singularityBound = triple();
+  return freeze({
+    t, dt, tick, q, dq, x, R, J, A, b, G, dJdq, frames: freeze(frames), singularities, singularityFunctions,
+    goal, kp, kv, kpJoint, kvJoint, dqMax, vMax, wMax, jointLimits, torqueLimits, singularityBound,
+    la, // shared by every gv, and frozen itself
+  });
 }
 
 const OWN_FILE = import.meta.url;
@@ -269,21 +274,25 @@ function sixNumbers(v) {
   return out;
 }
 
-/** Checks that `v` is `rows` rows of 6 finite numbers; returns them row by row, or what is wrong. */
-function selectionRows(v, rows) {
-  const expected = `expected ${rows} rows of 6 numbers (one per direction the arm can still move in)`;
+/**
+ * Checks that `v` is S: 0 to 6 rows of 6 finite numbers (the handout's S has n′ = 6 − the number of locks
+ * set rows, `nPrime`, named in the messages); returns them row-major, or a string saying what is wrong.
+ */
+function selectionRows(v, nPrime) {
+  const expected = `expected an array of rows of 6 numbers (the handout's S has n′ = ${nPrime} rows now)`;
   if (!Array.isArray(v)) return `returned ${kind(v)}; ${expected}`;
-  if (v.length > 0 && !v.every((row) => Array.isArray(row) || row instanceof Float64Array)) {
-    return `returned an array of ${v.length} that is not an array of rows; ${expected}`;
+  const isRow = (row) => Array.isArray(row) || row instanceof Float64Array;
+  const count = (n) => `${n} ${n === 1 ? 'row' : 'rows'}`;
+  if (v.length > 6 && isRow(v[0])) {
+    return `returned ${count(v.length)}; expected at most 6 rows of 6 numbers (n′ = ${nPrime} now)`;
   }
+  if (v.length > 6 || !v.every(isRow)) return `returned an array of ${v.length} that is not an array of rows; ${expected}`;
   const widths = [...new Set(v.map((row) => row.length))];
-  if (v.length !== rows || widths.some((w) => w !== 6)) {
-    const count = `${v.length} ${v.length === 1 ? 'row' : 'rows'}`;
-    const shape = widths.length <= 1 ? `${count} of ${widths[0] ?? 0} numbers` : `${count} of ${widths.join(', ')} numbers`;
-    return `returned ${shape}; ${expected}`;
+  if (widths.some((w) => w !== 6)) {
+    return `returned ${count(v.length)} of ${widths.join(', ')} numbers; expected ${count(v.length)} of 6 numbers`;
   }
-  const out = new Float64Array(rows * 6);
-  for (let i = 0; i < rows; i++) {
+  const out = new Float64Array(v.length * 6);
+  for (let i = 0; i < v.length; i++) {
     for (let j = 0; j < 6; j++) {
       const x = v[i][j];
       if (typeof x !== 'number') return `returned ${kind(x)} at row ${i}, column ${j}; expected numbers`;
@@ -296,11 +305,12 @@ function selectionRows(v, rows) {
 
 /**
  * Calls a student function `fn` (with `self` as `this`) on `gv` and, when given, `fPrime` (a 6-array),
- * and checks its result: `rows` ≥ 0 asks for that many rows of 6 numbers (S), −1 for 6 numbers (Γ0, τ).
+ * and checks its result: `rows` ≥ 0 asks for S (0 to 6 rows of 6 numbers; `rows` is the handout's n′, named
+ * in messages), −1 for 6 numbers (Γ0, τ).
  * Returns `{ value }` (a Float64Array, row-major) or `{ error }` (what went wrong, without the function's
- * name), and `ms`, the call's duration. A call longer than `limitMs` is an error even if its result is good.
+ * name), and `ms`, the call's wall-clock duration (student.rs applies the time limit).
  */
-export function callStudent(fn, self, gv, fPrime, rows, limitMs) {
+export function callStudent(fn, self, gv, fPrime, rows) {
   const start = performance.now();
   let result;
   try {
@@ -309,7 +319,6 @@ export function callStudent(fn, self, gv, fPrime, rows, limitMs) {
     return { error: `threw ${describeThrown(thrown)}`, ms: performance.now() - start };
   }
   const ms = performance.now() - start;
-  if (ms > limitMs) return { error: `took ${ms.toFixed(0)} ms; the limit is ${limitMs} ms per call`, ms };
   let checked;
   try {
     checked = rows >= 0 ? selectionRows(result, rows) : sixNumbers(result);
