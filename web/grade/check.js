@@ -134,7 +134,7 @@ function renderCard(ui) {
   ui.card.hidden = false;
   ui.card.append(element('p', { class: 'grade-score', text: `Score: ${report.passed} / ${report.total} (${Math.round(report.score * 100)} %)` }));
   const head = element('div', { class: 'grade-row grade-head', 'aria-hidden': 'true' },
-    ...['', 'scenario', 'to goal', 'final error', 'peak τ'].map((t) => element('span', { text: t })));
+    ...['', 'scenario', 'to goal', 'final error', 'τ peak'].map((t) => element('span', { text: t })));
   ui.card.append(head);
   for (const s of report.scenarios) {
     const row = element('button', {
