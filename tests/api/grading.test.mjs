@@ -93,7 +93,7 @@ test('the criteria are one table, the same numbers everywhere', () => {
   assert.ok(c.rows.length >= 5 && c.rows.every((r) => r.criterion && r.value && r.meaning));
 });
 
-test('student code: a plain law without treatment fails the basic test, one that throws says so', () => {
+test('student code: a plain law fails the basic test; one that throws, or is too slow, says so', () => {
   const plain = gradeAssignment({
     opDynamics(gv, fPrime) {
       const { la } = gv;
@@ -111,6 +111,16 @@ test('student code: a plain law without treatment fails the basic test, one that
   assert.equal(s.diverged, true);
   assert.match(s.message, /getNonsingularSelection/);
   assert.match(s.message, /no S yet/);
+  // A function too slow to grade (each call over the 50 ms limit) stops its scenario, and the report says so.
+  const slow = gradeAssignment({
+    getEscapeTorque(gv) {
+      const start = performance.now();
+      while (performance.now() - start < 60) { /* spin */ }
+      return gv.la.zeros(6);
+    },
+  }, { scenarios: ['wrist-lock'] }).scenarios[0];
+  assert.equal(slow.passed, false);
+  assert.match(slow.message, /the run stopped: .*getEscapeTorque at tick \d+ took [\d, ]+ ms in 3 calls in a row; the limit is 50 ms/, slow.message);
 });
 
 test('cargo xtask grade: the lab\'s own solution passes everything, with Gradescope\'s fields', () => {
