@@ -64,9 +64,11 @@ test('after clicking a checkbox or a button, Space pauses and 2 loads scenario 2
 test('a divergence shows a banner over the view with the whole message; Reset clears it', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     assert.equal(await page.isHidden('[data-banner]'), true, 'no banner while the lab runs');
-    await page.click('[data-preset="ready-all-three"]');
-    await page.evaluate(() => { window.lab.setSettings({ rotorInertia: false }); window.lab.setMode('njgoto'); });
-    await page.waitForFunction(() => window.lab.state().diverged, null, { timeout: 20_000 });
+    // The plain law driven past the head lock diverges (rotorInertia off no longer does: the undecoupled
+    // modes keep their loops stable).
+    await page.evaluate(() => window.lab.setSettings({ singularityHandling: false }));
+    await page.click('[data-preset="approach-past-head"]');
+    await page.waitForFunction(() => window.lab.state().diverged, null, { timeout: 30_000 });
     await page.waitForSelector('[data-banner]:not([hidden])', { timeout: 5000 });
     const message = (await state(page)).message;
     assert.ok(message.length > 20, message);
@@ -82,7 +84,7 @@ test('a divergence shows a banner over the view with the whole message; Reset cl
     });
     assert.deepEqual(fits, { wide: true, tall: true, inside: true });
     await screenshot(page, 'honest-banner');
-    await page.evaluate(() => window.lab.setSettings({ rotorInertia: true }));
+    await page.evaluate(() => window.lab.setSettings({ singularityHandling: true }));
     await page.click('[data-banner] button');
     await frames(page);
     await frames(page);

@@ -14,7 +14,7 @@ use crate::model::singularity_functions::SingularityFunctions;
 use crate::model::tick::Dynamics;
 use crate::push::Push;
 use crate::settings::Settings;
-use crate::sim::{State, integrate};
+use crate::sim::{State, check_command, integrate};
 
 /// The mode a new lab starts in: it holds the home pose still (decoupled joint hold).
 pub const DEFAULT_MODE: Mode = Mode::JHold;
@@ -270,6 +270,13 @@ impl Lab {
                 return false;
             }
         };
+        if let Err(divergence) =
+            check_command(&tau_commanded, &settings.torque_limits, self.state.time + settings.dt())
+        {
+            self.diverged = true;
+            self.message = divergence.message;
+            return false;
+        }
         let tau = if settings.torque_limit {
             tau_commanded.zip_map(&settings.torque_limits, |t, limit| t.clamp(-limit, limit))
         } else {

@@ -7,7 +7,7 @@
 //! one `Dynamics`, so A, b, G and J are computed once per tick.
 
 use crate::math::{Joints, MassMatrix};
-use crate::model::puma560::{DOF, Q_MAX, Q_MIN};
+use crate::model::puma560::{DOF, Q_MAX, Q_MIN, TORQUE_LIMITS};
 use crate::model::tick::Dynamics;
 
 /// The arm's state: joint angles \[rad\], rates [rad/s] and simulated time \[s\].
@@ -25,6 +25,32 @@ const STOP_FREQUENCY: f64 = 150.0;
 pub const STOP_MARGIN: f64 = core::f64::consts::PI / 180.0;
 /// Joint rates above this are taken as divergence [rad/s] (the PUMA's own maximum is about 4 rad/s).
 pub const MAX_RATE: f64 = 100.0;
+
+/// A commanded torque this many times the larger of the joint's set limit and the PUMA's own motor limit
+/// is taken as divergence: no law of the lab asks for it short of a numerical blow-up (the plain law
+/// near a lock peaks at about 2900× before it diverges by rate; a blown-up link replay reached 1e8×).
+pub const ABSURD_TORQUE_RATIO: f64 = 1e4;
+
+/// Refuses a tick whose commanded torque `tau_commanded` [N·m] is absurd: above `ABSURD_TORQUE_RATIO`
+/// times the larger of `limits` and the motors' own `TORQUE_LIMITS`, or not finite. `time` is the time
+/// the tick would reach \[s\].
+pub fn check_command(tau_commanded: &Joints, limits: &Joints, time: f64) -> Result<(), Divergence> {
+    for i in 0..DOF {
+        let ceiling = ABSURD_TORQUE_RATIO * limits[i].max(TORQUE_LIMITS[i]);
+        let tau = tau_commanded[i];
+        if tau.is_nan() || tau.abs() > ceiling {
+            return Err(Divergence {
+                message: format!(
+                    "the simulation diverged at t = {time:.3} s: joint {} was commanded τ = {tau:.4e} N·m, over \
+                     {ABSURD_TORQUE_RATIO:.0e} × its limit ({ceiling:.4e} N·m); stepping stopped, the last good \
+                     state is kept (reset to go on)",
+                    i + 1,
+                ),
+            });
+        }
+    }
+    Ok(())
+}
 
 /// The torque of the joint stops: a critically damped spring beyond each limit, scaled by the joint's
 /// own inertia A_ii so that every joint's stop has the same natural frequency [N·m].

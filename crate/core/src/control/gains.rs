@@ -44,6 +44,9 @@ pub struct Gains {
     pub joint: JointGains,
     pub op: OpGains,
     pub handling: Handling,
+    /// The servo period the gains act at \[s\] (the undecoupled modes scale their gains by it to stay
+    /// stable, `stability.rs`).
+    pub dt: f64,
 }
 
 impl From<&Settings> for Gains {
@@ -57,6 +60,7 @@ impl From<&Settings> for Gains {
                 w_max: settings.w_max,
             },
             handling: Handling { enabled: settings.singularity_handling, blend: settings.singularity_blend },
+            dt: settings.dt(),
         }
     }
 }

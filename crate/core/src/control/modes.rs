@@ -4,9 +4,10 @@
 
 use super::Pose;
 use super::detection::Detection;
-use super::gains::Gains;
+use super::gains::{Gains, JointGains, OpGains};
 use super::handler::{HandlerError, SingularityHandler, TickInput};
 use super::laws::{joint_goto, joint_pd, op_goto, op_pd, op_track, pose_error};
+use super::stability::{joint_inertias, stable_gains, stable_op_gains};
 use super::trajectory::TrajectorySample;
 use crate::math::Joints;
 use crate::model::tick::Dynamics;
@@ -125,21 +126,31 @@ pub fn command(
 ) -> Result<Joints, HandlerError> {
     let current = || Pose::of(&d.kin);
     let (joint, op) = (&gains.joint, &gains.op);
+    // The undecoupled modes apply the gains to the arm's own inertia: scaled where that loop would be
+    // unstable at the servo rate (`stability.rs`), unchanged elsewhere.
+    let stable_joint = || {
+        let (kp, kv) = stable_gains(&joint.kp, &joint.kv, &joint_inertias(d), gains.dt);
+        JointGains { kp, kv, ..*joint }
+    };
+    let stable_op = || {
+        let (kp, kv) = stable_op_gains(d, &op.kp, &op.kv, gains.dt);
+        OpGains { kp, kv, ..*op }
+    };
     let mut op_dynamics = |f_prime: &Vector6<f64>, dx: &Vector6<f64>| {
         let velocity_saturated = mode == Mode::Goto;
         handler.op_dynamics(&TickInput { d, dx, detection, gains, velocity_saturated }, f_prime)
     };
     Ok(match (mode, target) {
         (Mode::Float, _) => d.gravity(),
-        (Mode::NjHold, Target::Joints(q)) => joint_pd(&d.q, &d.dq, q, joint) + d.gravity(),
-        (Mode::NjGoto, Target::Joints(q)) => joint_goto(&d.q, &d.dq, q, joint) + d.gravity(),
+        (Mode::NjHold, Target::Joints(q)) => joint_pd(&d.q, &d.dq, q, &stable_joint()) + d.gravity(),
+        (Mode::NjGoto, Target::Joints(q)) => joint_goto(&d.q, &d.dq, q, &stable_joint()) + d.gravity(),
         (Mode::JHold, Target::Joints(q)) => d.a * joint_pd(&d.q, &d.dq, q, joint) + d.b_plus_g,
         (Mode::JGoto, Target::Joints(q)) => d.a * joint_goto(&d.q, &d.dq, q, joint) + d.b_plus_g,
         (Mode::NHold, Target::Pose(goal)) => {
-            d.j.transpose() * op_pd(&pose_error(&current(), goal), &d.twist(), op) + d.gravity()
+            d.j.transpose() * op_pd(&pose_error(&current(), goal), &d.twist(), &stable_op()) + d.gravity()
         }
         (Mode::NGoto, Target::Pose(goal)) => {
-            d.j.transpose() * op_goto(&pose_error(&current(), goal), &d.twist(), op) + d.gravity()
+            d.j.transpose() * op_goto(&pose_error(&current(), goal), &d.twist(), &stable_op()) + d.gravity()
         }
         (Mode::Hold, Target::Pose(goal)) => {
             let error = pose_error(&current(), goal);
