@@ -189,3 +189,19 @@ fn every_setting_at_the_ends_of_its_range_in_every_mode_never_makes_nan() {
     }
     assert!(runs > 500, "only {runs} runs");
 }
+
+#[dual_test]
+fn a_tiny_kv_whose_desired_twist_overflows_the_norm_still_points_at_the_goal() {
+    // kp/kv = 1e304: each entry of the desired twist is finite, its norm is not.
+    for mode in [Mode::Goto, Mode::NGoto, Mode::Track] {
+        let settings = Settings {
+            kp_op: Joints::repeat(10_000.0),
+            kv_op: Joints::repeat(1e-300),
+            ..Settings::default()
+        };
+        let mut lab = moving_lab(settings, mode);
+        lab.step(20).unwrap();
+        let s = lab.state();
+        assert!(!s.diverged && all_finite(&s), "{}: {}", mode.name(), s.message);
+    }
+}

@@ -51,11 +51,17 @@ pub fn op_pd(error: &Vector6<f64>, twist: &Vector6<f64>, gains: &OpGains) -> Vec
     gains.kp.component_mul(error) - gains.kv.component_mul(twist)
 }
 
-/// Clips a vector's length to `limit`; one with infinite entries (from a tiny kv) points along them.
+/// Clips a vector's length to `limit`; one with infinite entries (from a tiny kv) points along them, and
+/// one whose finite entries overflow the norm (1e300 each) is scaled down before its direction is taken.
 fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
     let n = v.norm();
     if n.is_infinite() {
-        let along = v.map(|x| if x.is_infinite() { x.signum() } else { 0.0 });
+        let largest = v.amax();
+        let along = if largest.is_infinite() {
+            v.map(|x| if x.is_infinite() { x.signum() } else { 0.0 })
+        } else {
+            v / largest
+        };
         return along.normalize() * limit;
     }
     if n > limit { v * (limit / n) } else { v }
