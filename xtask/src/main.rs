@@ -1,5 +1,5 @@
 //! PUMA Lab's driver: `cargo xtask build | serve [--port N] [--no-build] | test | bench | scenarios [--check]
-//! | links | doc-units | help`.
+//! | links | doc-units | soak [--hours H] | help`.
 //!
 //! Everything a fresh machine of this project's kind lacks is installed on first use, right before the
 //! first step that needs it: the wasm target, wasm-bindgen-cli of the exact version in Cargo.lock, the npm
@@ -14,6 +14,7 @@ mod links;
 mod scenarios;
 mod serve;
 mod setup;
+mod soak;
 mod test;
 
 use std::path::PathBuf;
@@ -33,6 +34,9 @@ usage: cargo xtask <command>
             [--check]   compare README.md's table with a fresh run instead; fail with the differences
   doc-units             escape the unit brackets ([m], [rad], ...) of doc comments that rustdoc reads as
                         broken intra-doc links, until `cargo doc` passes with warnings denied
+  soak [--hours H]      build, then drive one lab in Node for H hours (default 1) through seeded presets,
+                        goals and settings; print the real-time factor, wasm memory at start and end,
+                        divergences and goals reached
   links                 check that every link of README.md and docs/*.md resolves inside the repository
                         (also a native test)
   help                  this text
@@ -55,6 +59,7 @@ fn main() -> ExitCode {
         Some("links") => links::command(),
         Some("doc-units") => doc_units::command(),
         Some("scenarios") => scenarios::command(&args[1..]),
+        Some("soak") => soak::command(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())
