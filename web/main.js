@@ -1,9 +1,52 @@
 // Boots PUMA Lab in the page: loads the wasm module, creates the Lab and the 3D view, runs the frame
-// loop. The lab logic lives in Rust; this file only wires the module to the document.
-import init, { Lab, start } from './pkg/puma_lab.js';
+// loop. The lab logic lives in Rust; this file only wires the module to the document. The page never dies
+// silently: an exception in the frame loop, a lost GPU device or a page not ready within 10 s shows a
+// message over the view with a Reload button, and the status line says "Stopped".
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('view');
+/** How long the page may take to draw its first frame before it says so [ms]. */
+const READY_TIMEOUT_MS = 10_000;
+
+/** What boot is doing, for the not-ready message. */
+let stage = 'loading the program';
+/** Set once the page has stopped for good (the frame loop ends). */
+let stopped = false;
+
+/** Shows `text` over the view with a Reload button and "Stopped" in the status line. */
+function showFailure(text) {
+  document.getElementById('failure-text').textContent = text; // never injected as HTML
+  document.getElementById('failure').hidden = false;
+  status.textContent = 'Stopped';
+  document.body.dataset.stopped = '1';
+}
+
+/** Stops the frame loop for good and says why. */
+function stop(text, error) {
+  if (stopped) return;
+  stopped = true;
+  showFailure(error === undefined ? text : `${text}: ${error instanceof Error ? error.message : String(error)}`);
+  if (error !== undefined) console.error(error);
+}
+
+document.getElementById('failure-reload').addEventListener('click', () => window.location.reload());
+const readyTimer = setTimeout(() => {
+  if (document.body.dataset.ready !== '1' && !stopped) {
+    showFailure(`The page is not ready after ${READY_TIMEOUT_MS / 1000} s (still ${stage}). A slow connection or a busy ` +
+      'machine may only need more time; if nothing changes, reload the page.');
+  }
+}, READY_TIMEOUT_MS);
+
+/** The page became ready after all: a not-ready message goes away. */
+function ready() {
+  clearTimeout(readyTimer);
+  document.body.dataset.ready = '1';
+  if (!stopped && document.body.dataset.stopped === '1') {
+    document.getElementById('failure').hidden = true;
+    delete document.body.dataset.stopped;
+    status.textContent = `Rendering with ${window.labView?.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
+  }
+}
 
 function showError(text) {
   const box = document.getElementById('message');
@@ -21,18 +64,25 @@ function frameStats() {
 }
 
 async function boot() {
+  // Imported here rather than at the top, so that a module that fails to load is reported like any other
+  // failure instead of leaving this script unrun.
+  const { default: init, Lab, start } = await import('./pkg/puma_lab.js');
+  stage = 'loading the simulation module';
   await init();
   const lab = new Lab();
   window.lab = lab;
   let view;
+  stage = 'opening the GPU';
   try {
     view = await start(canvas);
   } catch (error) {
     window.labView = { backend: 'none', frameStats };
+    clearTimeout(readyTimer);
     showError(`PUMA Lab needs WebGPU or WebGL2 to draw the arm, and neither is available here: ${error}`);
     document.body.dataset.ready = '1';
     return;
   }
+  stage = 'drawing the first frame';
   /** Canvas-relative CSS pixels → client pixels. */
   const toClient = ([x, y]) => {
     const rect = canvas.getBoundingClientRect();
@@ -56,24 +106,46 @@ async function boot() {
   document.getElementById('reset-view').addEventListener('click', () => view.resetView());
   document.getElementById('notice-close').addEventListener('click', () => { document.getElementById('notice').hidden = true; });
   status.textContent = `Rendering with ${view.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
+  // A lost GPU: the WebGL2 context (the canvas says so) or the WebGPU device (the view records it).
+  canvas.addEventListener('webglcontextlost', (e) => {
+    e.preventDefault();
+    stop('The WebGL2 context was lost (the GPU was reset or the browser reclaimed it); the view cannot draw any more');
+  });
   let last = performance.now();
   let first = true;
+  // A hidden tab draws nothing and steps nothing; on its return the clock starts from then, so the lab
+  // does not try to catch up on the time away (the session also caps one frame at 0.1 s).
+  document.addEventListener('visibilitychange', () => { last = performance.now(); });
   const frame = (now) => {
+    if (stopped) return;
+    if (document.visibilityState === 'hidden') {
+      last = now;
+      requestAnimationFrame(frame);
+      return;
+    }
     const begin = performance.now();
-    const drew = view.frame(lab, (now - last) / 1000);
+    let drew;
+    try {
+      drew = view.frame(lab, Math.max(0, now - last) / 1000);
+    } catch (error) {
+      stop('The frame loop failed', error);
+      return;
+    }
+    const lost = view.lost;
+    if (lost) {
+      stop(`The WebGPU device was lost (${lost}); the view cannot draw any more`);
+      return;
+    }
     last = now;
     frameTimes.push(performance.now() - begin);
     if (frameTimes.length > 240) frameTimes.shift();
     if (first && drew) {
       first = false;
-      document.body.dataset.ready = '1';
+      ready();
     }
     requestAnimationFrame(frame);
   };
   requestAnimationFrame(frame);
 }
 
-boot().catch((error) => {
-  showError(`PUMA Lab failed to start: ${error}`);
-  console.error(error);
-});
+boot().catch((error) => stop('PUMA Lab failed to start', error));

@@ -51,3 +51,30 @@ test('with WebGPU available the page uses it and draws the arm', async () => {
     assert.deepEqual(errors.filter((e) => !/powerPreference/.test(e)), [], `page errors: ${errors.join('\n')}`);
   });
 });
+
+test('a lost WebGPU device stops the page with a message over the view and "Stopped" in the status line', async () => {
+  const page = await suite.browser.newPage({ viewport: { width: 1280, height: 800 } });
+  try {
+    // Keep the page's GPUDevice where the test can destroy it (the page itself never exposes it).
+    await page.addInitScript(() => {
+      if (!window.GPUAdapter) return;
+      const request = GPUAdapter.prototype.requestDevice;
+      GPUAdapter.prototype.requestDevice = async function (...args) {
+        const device = await request.apply(this, args);
+        (window.gpuDevicesForTest ??= []).push(device);
+        return device;
+      };
+    });
+    await page.goto(suite.server.url);
+    await page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 60_000 });
+    assert.equal(await page.evaluate(() => window.labView.backend), 'webgpu');
+    await page.evaluate(() => window.gpuDevicesForTest.forEach((device) => device.destroy()));
+    await page.waitForSelector('[data-failure]:not([hidden])', { timeout: 5000 });
+    const text = await page.textContent('#failure-text');
+    assert.match(text, /WebGPU device was lost/);
+    assert.match(await page.textContent('#status'), /stopped/i);
+    await screenshot(page, 'stopped-webgpu-lost');
+  } finally {
+    await page.close();
+  }
+});

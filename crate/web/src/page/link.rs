@@ -8,11 +8,14 @@ impl View {
     /// Keeps the page's link and the lab in step: on the first frame (and after the user edits the link)
     /// the hash is applied to the lab, with a notice naming whatever in it was not used; every few frames
     /// the lab's state is written back to the hash (replacing the history entry, so Back still leaves).
+    ///
+    /// An edit is told by comparing `location.hash` with what it read just after the page's own last write
+    /// or restore, not by the `hashchange` event: that event comes as a task of its own, and a frame that ran
+    /// between the edit and it wrote the lab's hash over the edit (2 tries in 10).
     pub(super) fn sync_link(&mut self) {
         let Some(window) = web_sys::window() else { return };
         let location_hash = window.location().hash().unwrap_or_default();
-        let edited = self.hash_changed.replace(false)
-            && self.hash.as_deref().is_none_or(|h| location_hash.trim_start_matches('#') != h);
+        let edited = self.hash_seen.as_deref().is_some_and(|seen| location_hash != seen);
         if self.hash.is_none() || edited {
             let text = location_hash.trim_start_matches('#');
             if !text.is_empty() {
@@ -24,6 +27,7 @@ impl View {
                 }
             }
             self.hash = Some(text.to_owned());
+            self.hash_seen = Some(location_hash);
         }
         self.frames += 1;
         if self.frames.is_multiple_of(4) {
@@ -36,6 +40,8 @@ impl View {
                     history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{hash}"))).ok();
                 }
                 self.hash = Some(hash);
+                // Read back rather than assumed: the browser may encode the hash differently.
+                self.hash_seen = Some(window.location().hash().unwrap_or_default());
             }
         }
     }

@@ -17,9 +17,6 @@ use puma_core::model::workspace::reachable;
 use puma_core::scene::{GizmoView, Overlays, Scene};
 use puma_core::session::{Command, Session};
 use puma_core::settings::Settings;
-use std::cell::Cell;
-use std::rc::Rc;
-use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -89,12 +86,14 @@ pub struct View {
     /// The shareable link's hash as last written (or restored), without `#`; `None` until the first frame
     /// has restored the page's own hash.
     hash: Option<String>,
-    /// Set by the window's `hashchange` listener (the user edited the link).
-    hash_changed: Rc<Cell<bool>>,
-    _hash_listener: Option<Closure<dyn FnMut()>>,
+    /// `location.hash` as it read right after the page last wrote or restored it: any other value is an
+    /// edit by the user (`link.rs`).
+    hash_seen: Option<String>,
     frames: u64,
     /// Main-thread time per phase over the last frames, for `frameBreakdown`.
     phases: Phases,
+    /// Set by the GPU device's lost callback (WebGPU): why the device was lost.
+    device_lost: std::sync::Arc<std::sync::Mutex<Option<String>>>,
     /// Whether the pointer hovers over a grabbable link, and the cursor shown.
     over_arm: bool,
     cursor: &'static str,
@@ -108,12 +107,13 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
     fit_drawing_buffer(&canvas, size, 1.0);
     let gpu = Gpu::new(canvas.clone()).await?;
     let render_scale = if gpu.software { SOFTWARE_RENDER_SCALE } else { 1.0 };
-    let hash_changed = Rc::new(Cell::new(false));
-    let hash_listener = web_sys::window().map(|window| {
-        let flag = Rc::clone(&hash_changed);
-        let listener = Closure::<dyn FnMut()>::new(move || flag.set(true));
-        window.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref()).ok();
-        listener
+    // The page's frame loop reads `lost` after each frame and stops with a message.
+    let device_lost = std::sync::Arc::new(std::sync::Mutex::new(None));
+    let lost = std::sync::Arc::clone(&device_lost);
+    gpu.device.set_device_lost_callback(move |reason, message| {
+        if let Ok(mut lost) = lost.lock() {
+            *lost = Some(format!("{reason:?}: {message}"));
+        }
     });
     let renderer = SceneRenderer::new(&gpu);
     // A stand-in until the first frame swaps in `window.lab`.
@@ -139,9 +139,9 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         size,
         render_scale,
         hash: None,
-        hash_changed,
-        _hash_listener: hash_listener,
+        hash_seen: None,
         frames: 0,
+        device_lost,
         over_arm: false,
         cursor: "",
         phases: Phases::default(),
@@ -219,6 +219,12 @@ impl View {
     #[wasm_bindgen(getter)]
     pub fn backend(&self) -> String {
         self.gpu.backend.into()
+    }
+
+    /// Why the GPU device was lost (WebGPU's `device.lost`), or undefined while it is not.
+    #[wasm_bindgen(getter)]
+    pub fn lost(&self) -> Option<String> {
+        self.device_lost.lock().ok().and_then(|lost| lost.clone())
     }
 
     /// The adapter's name and type (and whether MSAA was left off for a software rasteriser).
