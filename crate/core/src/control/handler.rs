@@ -74,7 +74,7 @@ pub trait SingularityHandler {
 /// the settings (student code reads them as the course's globals).
 #[derive(Clone, Copy, Debug)]
 pub struct TickContext<'a> {
-    /// Simulated time at this tick [s].
+    /// Simulated time at this tick \[s\].
     pub time: f64,
     /// The servo tick's index since the last reset (0 at the first tick).
     pub tick: u64,
