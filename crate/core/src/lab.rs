@@ -5,6 +5,7 @@ use crate::control::detection::{Detection, Locks, Weights};
 use crate::control::gains::Gains;
 use crate::control::handler::{CustomHandler, LabSolution, SingularityHandler, TickContext};
 use crate::control::modes::{Mode, Target, command};
+use crate::control::stability::stable_push_stiffness;
 use crate::control::trajectory::Trajectory;
 use crate::error::{InputError, check_goal_position, check_joint_goal, check_within_limits, unit_quaternion};
 use crate::math::{Joints, Vec3};
@@ -284,7 +285,10 @@ impl Lab {
         };
         // The push spring is an external force: added to what the motors apply, never clamped.
         let applied = match &self.push {
-            Some(push) => tau + push.torque(&d.kin, &self.state.dq, settings.push_stiffness),
+            Some(push) => {
+                let stiffness = stable_push_stiffness(&d, push, settings.push_stiffness, settings.dt());
+                tau + push.torque(&d.kin, &self.state.dq, stiffness)
+            }
             None => tau,
         };
         match integrate(&self.state, &d, &applied, settings.dt()) {

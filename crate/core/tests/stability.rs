@@ -1,7 +1,7 @@
 //! Pins the lab's stability: Jury's bound on the semi-implicit Euler PD loop (`control/stability.rs`), every
 //! mode with the default gains staying stable with the rotor inertia on and off (also when it is switched
-//! off mid-motion), absurd commanded torques stopping the lab, and no setting at the ends of its range
-//! (min, tiny, max) in any mode producing NaN.
+//! off mid-motion), the push spring likewise, absurd commanded torques stopping the lab, and no setting at
+//! the ends of its range (min, tiny, max) in any mode producing NaN.
 
 mod common;
 
@@ -203,5 +203,28 @@ fn a_tiny_kv_whose_desired_twist_overflows_the_norm_still_points_at_the_goal() {
         lab.step(20).unwrap();
         let s = lab.state();
         assert!(!s.diverged && all_finite(&s), "{}: {}", mode.name(), s.message);
+    }
+}
+
+#[dual_test]
+fn pushing_any_link_at_the_largest_stiffness_with_the_rotor_inertia_off_stays_stable() {
+    use puma_core::push::Push;
+    use puma_core::{Kinematics, Vec3};
+    for rotor_inertia in [true, false] {
+        for link in 1..=6 {
+            let settings = Settings { rotor_inertia, push_stiffness: 5000.0, ..Settings::default() };
+            let mut lab = Lab::new(settings).unwrap();
+            lab.set_mode(Mode::Float);
+            let push = Push { link, point: Vec3::new(0.0, 0.0, 0.05), target: Vec3::zeros() };
+            let start = push.point_in_base(&Kinematics::new(&lab.sim_state().q));
+            lab.set_push(Some(Push { target: start + Vec3::new(0.1, 0.1, 0.0), ..push }));
+            let ran = lab.step(2000).unwrap();
+            let s = lab.state();
+            assert!(
+                !s.diverged,
+                "link {link}, rotor {rotor_inertia}: diverged after {ran} ticks: {}",
+                s.message
+            );
+        }
     }
 }

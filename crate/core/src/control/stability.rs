@@ -25,6 +25,7 @@
 
 use crate::math::{Jacobian, Joints};
 use crate::model::tick::Dynamics;
+use crate::push::Push;
 use nalgebra::{Matrix3, Vector6};
 
 /// The most of Jury's bound 2a + b < 4 the scaled gains use.
@@ -81,4 +82,26 @@ pub fn stable_gains(
 ) -> (Vector6<f64>, Vector6<f64>) {
     let scale = Vector6::from_fn(|i, _| gain_scale(kp[i], kv[i], inertia[i], dt));
     (kp.component_mul(&scale), kv.component_mul(&scale))
+}
+
+/// The push spring's stiffness [N/m], scaled where its loop would be unstable at period `dt`.
+///
+/// The spring acts on the joints as K = k J_pᵀJ_p with damping `push::DAMPING_TIME` · K, proportional to
+/// it, so its modes are exactly those of J_p A⁻¹ J_pᵀ (the inverse of the grabbed point's effective mass):
+/// the largest eigenvalue λ gives a = DAMPING_TIME·k·λ·dt and b = k·λ·dt². Grabbing the hand with the
+/// rotor inertia off at the largest stiffness would otherwise explode (a ≈ 8).
+pub fn stable_push_stiffness(d: &Dynamics, push: &Push, stiffness: f64, dt: f64) -> f64 {
+    let p = push.point_in_base(&d.kin);
+    // J_pᵀ in the first three columns of a 6×6 (the rest zero), so that A's factor solves it as it is.
+    let j_p_t = Jacobian::from_fn(|j, axis| {
+        if j < push.link && axis < 3 {
+            d.kin.z_in_base(j).cross(&(p - d.kin.origin_in_base(j)))[axis]
+        } else {
+            0.0
+        }
+    });
+    let inverse_mass = (j_p_t.transpose() * d.solve_a_matrix(&j_p_t)).fixed_view::<3, 3>(0, 0).into_owned();
+    let lambda = inverse_mass.symmetric_eigenvalues().max();
+    let k = stiffness * lambda;
+    stiffness * gain_scale(k, crate::push::DAMPING_TIME * k, 1.0, dt)
 }
