@@ -5,6 +5,7 @@ use crate::control::detection::{Detection, Locks, Weights};
 use crate::control::gains::Gains;
 use crate::control::handler::{CustomHandler, LabSolution, SingularityHandler, TickContext};
 use crate::control::modes::{Mode, Target, command};
+use crate::control::stability::stable_push_stiffness;
 use crate::control::trajectory::Trajectory;
 use crate::error::{InputError, check_goal_position, check_joint_goal, check_within_limits, unit_quaternion};
 use crate::math::{Joints, Vec3};
@@ -14,7 +15,7 @@ use crate::model::singularity_functions::SingularityFunctions;
 use crate::model::tick::Dynamics;
 use crate::push::Push;
 use crate::settings::Settings;
-use crate::sim::{State, integrate};
+use crate::sim::{State, check_command, integrate};
 
 /// The mode a new lab starts in: it holds the home pose still (decoupled joint hold).
 pub const DEFAULT_MODE: Mode = Mode::JHold;
@@ -273,6 +274,13 @@ impl Lab {
                 return false;
             }
         };
+        if let Err(divergence) =
+            check_command(&tau_commanded, &settings.torque_limits, self.state.time + settings.dt())
+        {
+            self.diverged = true;
+            self.message = divergence.message;
+            return false;
+        }
         let tau = if settings.torque_limit {
             tau_commanded.zip_map(&settings.torque_limits, |t, limit| t.clamp(-limit, limit))
         } else {
@@ -280,7 +288,10 @@ impl Lab {
         };
         // The push spring is an external force: added to what the motors apply, never clamped.
         let applied = match &self.push {
-            Some(push) => tau + push.torque(&d.kin, &self.state.dq, settings.push_stiffness),
+            Some(push) => {
+                let stiffness = stable_push_stiffness(&d, push, settings.push_stiffness, settings.dt());
+                tau + push.torque(&d.kin, &self.state.dq, stiffness)
+            }
             None => tau,
         };
         match integrate(&self.state, &d, &applied, settings.dt()) {
