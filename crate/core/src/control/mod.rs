@@ -1,5 +1,6 @@
 //! The lab's controllers, in the handout's terms.
 //!
+//! - `explain`: the lab's own solution's terms at the next tick, for the page's Method tab.
 //! - `detection`: the lock flags (with hysteresis) and blend weights from the singularity functions.
 //! - `get_nonsingular_selection`, `get_escape_torque`, `op_dynamics`: the handout's three functions.
 //! - `handler`: the trait they sit behind, with the lab's own solution as its implementation.
@@ -8,6 +9,7 @@
 //! - `modes`: one small arm per mode; `orientation`, `trajectory`: their helpers.
 
 pub mod detection;
+pub mod explain;
 pub mod gains;
 pub mod get_escape_torque;
 pub mod get_nonsingular_selection;

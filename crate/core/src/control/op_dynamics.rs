@@ -42,6 +42,36 @@ pub fn op_dynamics_plain(d: &Dynamics, f_prime: &Vector6<f64>, bias: &Vector6<f6
     d.a * solve_jacobian(d, &(f_prime - bias)) + d.b_plus_g
 }
 
+/// The reduced operational-space terms of equations (1) and (2) for one selection, padded to 6×6 past n′.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReducedDynamics {
+    /// J_r = S J (1), with zero rows past n′.
+    pub j_r: Matrix6<f64>,
+    /// Λ_r = (J_r A⁻¹ J_rᵀ)⁻¹ (2) on its n′×n′ block, with the identity past n′.
+    pub lambda_r: Matrix6<f64>,
+    /// A⁻¹ J_rᵀ (kept for the null-space projection).
+    pub a_inv_j_r_t: Matrix6<f64>,
+}
+
+/// J_r and Λ_r for `selection` at `d` (equations (1) and (2)).
+pub fn reduced_dynamics(d: &Dynamics, selection: &Selection) -> ReducedDynamics {
+    // (1) The reduced Jacobian, padded to 6×6 with zero rows past n′.
+    let j_r = selection.s * d.j;
+    // (2) Λ_r: invert J_r A⁻¹ J_rᵀ on its n′×n′ block (the padding's identity keeps the 6×6 invertible
+    // and touches nothing, since every padded row of J_r and S is zero).
+    let a_inv_j_r_t = d.solve_a_matrix(&j_r.transpose());
+    let mut m = j_r * a_inv_j_r_t;
+    for k in selection.rows..6 {
+        m[(k, k)] = 1.0;
+    }
+    let lambda_r = match m.cholesky() {
+        Some(factor) => factor.inverse(),
+        // J_r lost rank (a combination the selection does not cover): least squares instead.
+        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
+    };
+    ReducedDynamics { j_r, lambda_r, a_inv_j_r_t }
+}
+
 /// The handout's singular law for the locks that `selection` removes (equations (1)–(3)):
 ///
 /// J_r = S J (1), Λ_r = (J_r A⁻¹ J_rᵀ)⁻¹ (2),
@@ -58,20 +88,7 @@ pub fn op_dynamics_singular(
     selection: &Selection,
     gamma_0: &Joints,
 ) -> Joints {
-    // (1) The reduced Jacobian, padded to 6×6 with zero rows past n′.
-    let j_r = selection.s * d.j;
-    // (2) Λ_r: invert J_r A⁻¹ J_rᵀ on its n′×n′ block (the padding's identity keeps the 6×6 invertible
-    // and touches nothing, since every padded row of J_r and S is zero).
-    let a_inv_j_r_t = d.solve_a_matrix(&j_r.transpose());
-    let mut m = j_r * a_inv_j_r_t;
-    for k in selection.rows..6 {
-        m[(k, k)] = 1.0;
-    }
-    let lambda_r = match m.cholesky() {
-        Some(factor) => factor.inverse(),
-        // J_r lost rank (a combination the selection does not cover): least squares instead.
-        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
-    };
+    let ReducedDynamics { j_r, lambda_r, a_inv_j_r_t } = reduced_dynamics(d, selection);
     // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
     let task = lambda_r * (selection.s * (f_prime - bias));
     // (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 = Γ0 − J_rᵀ Λ_r (J_r A⁻¹ Γ0), and J_r A⁻¹ = (A⁻¹ J_rᵀ)ᵀ.
