@@ -6,7 +6,9 @@ use crate::control::gains::Gains;
 use crate::control::handler::{CustomHandler, LabSolution, SingularityHandler, TickContext};
 use crate::control::modes::{Mode, Target, command};
 use crate::control::trajectory::Trajectory;
-use crate::error::{InputError, check_goal_position, check_joint_goal, check_within_limits, unit_quaternion};
+use crate::error::{
+    InputError, check_goal_position, check_joint_goal, check_range, check_within_limits, unit_quaternion,
+};
 use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
@@ -134,6 +136,27 @@ impl Lab {
         self.preset = None;
         self.push = None;
         self.ticks = 0;
+        self.start_mode();
+        Ok(())
+    }
+
+    /// Puts the arm at a shared moment: joint angles `q` \[rad\] (within the limits), rates `dq` \[rad/s\]
+    /// (each within ±`sim::MAX_RATE`) at time `time` \[s\] (0 to 10⁶), keeping the settings, mode, goals
+    /// and preset. As after a reset, the locks are found from scratch, the peak torque ratio restarts, holds
+    /// capture the pose here and `track` plans from here.
+    pub fn restore_moment(&mut self, q: Joints, dq: Joints, time: f64) -> Result<(), InputError> {
+        check_within_limits("q", &q)?;
+        for (i, &x) in dq.iter().enumerate() {
+            check_range("dq", Some(i), x, -crate::sim::MAX_RATE, crate::sim::MAX_RATE)?;
+        }
+        check_range("t", None, time, 0.0, 1e6)?;
+        let (goal, joint_goal, preset) = (self.goal, self.joint_goal, self.preset);
+        self.reset(Some(q))?;
+        self.state = State { q, dq, time };
+        (self.goal, self.joint_goal, self.preset) = (goal, joint_goal, preset);
+        let d = Dynamics::new(&q, &dq, self.settings.rotor_inertia);
+        self.tau = d.b_plus_g;
+        self.tau_commanded = d.b_plus_g;
         self.start_mode();
         Ok(())
     }

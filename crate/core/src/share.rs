@@ -1,5 +1,7 @@
 //! Shareable state: the settings that differ from the defaults, the mode, the goal and the preset, as a URL
-//! hash (`#mode=goto&preset=ready-all-three&kpOp=300`), and back. Decoding never fails as a whole: each
+//! hash (`#mode=goto&preset=ready-all-three&kpOp=300`), and back. That link restarts the scenario; a
+//! *moment* link (`encode_moment`) adds the arm's state (`q`, `dq`, `t`, exactly) and restores what was on
+//! screen when it was shared. Decoding never fails as a whole: each
 //! entry that is unknown, malformed or out of range is dropped with a reason, and its default kept.
 
 use crate::control::Pose;
@@ -20,6 +22,21 @@ pub struct Shared {
     pub joint_goal: Option<Joints>,
     /// Whether the A/B comparison arm runs (`ab=1`).
     pub compare: bool,
+    /// The arm's state at the moment of sharing (`q`, `dq` and `t`, all three or none).
+    pub moment: Option<Moment>,
+}
+
+/// The arm's state at one moment: joint angles \[rad\], rates \[rad/s\] and simulated time \[s\].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Moment {
+    pub q: Joints,
+    pub dq: Joints,
+    pub time: f64,
+}
+
+/// A number as text that reads back exactly (Rust prints the shortest decimal that round-trips).
+fn exact(x: f64) -> String {
+    format!("{x}")
 }
 
 /// Digits kept after the decimal point: 1 µm or 1 µrad, well below anything the lab resolves.
@@ -32,16 +49,19 @@ fn number(x: f64) -> String {
     if r == 0.0 { "0".into() } else { format!("{r}") }
 }
 
-fn list(values: impl IntoIterator<Item = f64>) -> String {
-    values.into_iter().map(number).collect::<Vec<_>>().join(",")
-}
-
 fn is_close(a: &Pose, b: &Pose) -> bool {
     (a.position - b.position).norm() < 1e-9 && a.orientation.angle_to(&b.orientation) < 1e-9
 }
 
 /// The link for `lab` as it is now (without the leading `#`).
 pub fn encode(lab: &Lab) -> String {
+    encode_in(lab, number, false)
+}
+
+/// `encode`'s link with each number written by `number` (rounded, or exact for a moment); a `moment`
+/// keeps both goals whatever the mode (a hold or a joint mode on screen still shows the gizmo's goal).
+fn encode_in(lab: &Lab, number: fn(f64) -> String, moment: bool) -> String {
+    let list = |values: &mut dyn Iterator<Item = f64>| values.map(number).collect::<Vec<_>>().join(",");
     let mut parts = vec![format!("mode={}", lab.mode().name())];
     let preset = lab.preset().and_then(crate::presets::find);
     if let Some(p) = &preset {
@@ -55,7 +75,7 @@ pub fn encode(lab: &Lab) -> String {
             Access::Flag(get, _) => (get(s) != get(&defaults)).then(|| u8::from(get(s)).to_string()),
             Access::Six(get, _) => (get(s) != get(&defaults)).then(|| {
                 let v = get(s);
-                if v.iter().all(|x| *x == v[0]) { number(v[0]) } else { list(v.iter().copied()) }
+                if v.iter().all(|x| *x == v[0]) { number(v[0]) } else { list(&mut v.iter().copied()) }
             }),
         };
         if let Some(text) = text {
@@ -64,13 +84,14 @@ pub fn encode(lab: &Lab) -> String {
     }
     // The goal of the goto modes (hold modes hold where they were switched on; float has none).
     let mode = lab.mode();
-    if mode.seeks_joint_goal() {
-        parts.push(format!("jointGoal={}", list(lab.joint_goal().iter().copied())));
-    } else if mode.seeks_goal() && preset.is_none_or(|p| !is_close(&p.goal, lab.goal())) {
+    if moment || mode.seeks_joint_goal() {
+        parts.push(format!("jointGoal={}", list(&mut lab.joint_goal().iter().copied())));
+    }
+    if (moment || mode.seeks_goal()) && preset.is_none_or(|p| !is_close(&p.goal, lab.goal())) {
         let g = lab.goal();
-        parts.push(format!("goal={}", list(g.position.iter().copied())));
+        parts.push(format!("goal={}", list(&mut g.position.iter().copied())));
         let q = g.orientation.quaternion();
-        parts.push(format!("orientation={}", list([q.w, q.i, q.j, q.k])));
+        parts.push(format!("orientation={}", list(&mut [q.w, q.i, q.j, q.k].into_iter())));
     }
     parts.join("&")
 }
@@ -80,6 +101,15 @@ pub fn encode(lab: &Lab) -> String {
 pub fn encode_with_comparison(lab: &Lab, comparing: bool) -> String {
     let link = encode(lab);
     if comparing { format!("{link}&ab=1") } else { link }
+}
+
+/// The link for `lab` at this moment: `encode_with_comparison`'s, plus the arm's state exactly
+/// (`q`, `dq`, `t`), so that it opens on what is on screen now rather than at the scenario's start.
+pub fn encode_moment(lab: &Lab, comparing: bool) -> String {
+    let s = lab.sim_state();
+    let list = |v: &Joints| v.iter().copied().map(exact).collect::<Vec<_>>().join(",");
+    let ab = if comparing { "&ab=1" } else { "" };
+    format!("{}{ab}&q={}&dq={}&t={}", encode_in(lab, exact, true), list(&s.q), list(&s.dq), exact(s.time))
 }
 
 /// `%XX` and `+` decoded (invalid escapes are kept as they are).
@@ -172,7 +202,9 @@ pub fn decode(hash: &str) -> (Shared, Vec<String>) {
         goal: None,
         joint_goal: None,
         compare: false,
+        moment: None,
     };
+    let (mut q, mut dq, mut time): (Option<Joints>, Option<Joints>, Option<f64>) = (None, None, None);
     let mut problems = Vec::new();
     let mut position: Option<Vec3> = None;
     let mut orientation: Option<UnitQuaternion<f64>> = None;
@@ -203,6 +235,25 @@ pub fn decode(hash: &str) -> (Shared, Vec<String>) {
                 }
                 _ => Err("use 1 or 0".into()),
             },
+            "q" => parse_fixed::<6>(&value).and_then(|v| {
+                let v = Joints::from(v);
+                crate::error::check_within_limits("q", &v).map_err(|e| e.to_string())?;
+                q = Some(v);
+                Ok(())
+            }),
+            "dq" => parse_fixed::<6>(&value).and_then(|v| {
+                let max = crate::sim::MAX_RATE;
+                for (i, &x) in v.iter().enumerate() {
+                    crate::error::check_range("dq", Some(i), x, -max, max).map_err(|e| e.to_string())?;
+                }
+                dq = Some(Joints::from(v));
+                Ok(())
+            }),
+            "t" => parse_fixed::<1>(&value).and_then(|[t]| {
+                crate::error::check_range("t", None, t, 0.0, 1e6).map_err(|e| e.to_string())?;
+                time = Some(t);
+                Ok(())
+            }),
             "jointGoal" => parse_fixed::<6>(&value).and_then(|q| {
                 let q = Joints::from(q);
                 check_joint_goal("jointGoal", &q).map_err(|e| e.to_string())?;
@@ -229,6 +280,11 @@ pub fn decode(hash: &str) -> (Shared, Vec<String>) {
         (None, Some(_)) => problems.push("orientation: no goal position given, ignored".into()),
         (None, None) => {}
     }
+    match (q, dq, time) {
+        (Some(q), Some(dq), Some(time)) => shared.moment = Some(Moment { q, dq, time }),
+        (None, None, None) => {}
+        _ => problems.push("q, dq, t: a moment needs all three, so the scenario restarts instead".into()),
+    }
     (shared, problems)
 }
 
@@ -247,5 +303,8 @@ pub fn apply(lab: &mut Lab, shared: &Shared) {
     }
     if let Some(q) = shared.joint_goal {
         let _ = lab.set_joint_goal(q);
+    }
+    if let Some(m) = shared.moment {
+        let _ = lab.restore_moment(m.q, m.dq, m.time);
     }
 }

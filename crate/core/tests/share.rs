@@ -135,3 +135,61 @@ fn the_comparison_arm_round_trips() {
     assert!(!shared.compare);
     assert_eq!(problems.len(), 1, "{problems:?}");
 }
+
+#[dual_test]
+fn a_moment_link_restores_the_state_on_screen_exactly() {
+    use puma_core::control::modes::Mode;
+    use puma_core::share::{decode, encode_moment};
+    for (preset, mode, ticks) in [
+        ("head-lock", None, 700),
+        ("wrist-lock", Some(Mode::Track), 333),
+        ("ready-all-three", Some(Mode::Hold), 901),
+    ] {
+        let mut sender = Lab::new(Settings::default()).unwrap();
+        let mut settings = *sender.settings();
+        settings.singularity_blend = false;
+        sender.set_settings(settings).unwrap();
+        sender.load_preset(preset).unwrap();
+        sender.step(ticks / 2).unwrap();
+        if let Some(mode) = mode {
+            sender.set_mode(mode);
+        }
+        sender.set_goal(puma_core::Vec3::new(0.35, 0.2, 0.45), None).unwrap();
+        sender.step(ticks / 2).unwrap();
+        let link = encode_moment(&sender, true);
+        let (shared, problems) = decode(&link);
+        assert!(problems.is_empty(), "{link}: {problems:?}");
+        assert!(shared.compare);
+        let mut receiver = Lab::new(Settings::default()).unwrap();
+        puma_core::share::apply(&mut receiver, &shared);
+        let (a, b) = (sender.state(), receiver.state());
+        assert_eq!(a.q, b.q, "{preset}: q exactly ({link})");
+        assert_eq!(a.dq, b.dq, "{preset}: q̇ exactly");
+        assert_eq!(a.time, b.time, "{preset}: t");
+        assert_eq!(a.mode, b.mode);
+        let goal_gap = (sender.goal().position - receiver.goal().position).norm()
+            + sender.goal().orientation.angle_to(&receiver.goal().orientation);
+        assert!(goal_gap < 1e-12, "{preset}: the goal, to {goal_gap:e} (the quaternion is normalised again)");
+        assert_eq!(receiver.preset(), Some(preset), "the preset is kept");
+        assert_eq!(receiver.settings(), sender.settings());
+        // Not the scenario's start: the run goes on from here, as the sender's does (in goto; a hold
+        // captures, and track plans from, the moment's pose, as on a switch).
+        if mode.is_some() {
+            continue;
+        }
+        sender.step(50).unwrap();
+        receiver.step(50).unwrap();
+        let gap = (sender.state().q - receiver.state().q).norm();
+        assert!(gap < 1e-6, "{preset}: 50 ticks on, the two runs agree to {gap:e} rad");
+    }
+}
+
+#[dual_test]
+fn a_moment_needs_q_dq_and_t_within_their_ranges() {
+    let (shared, problems) = puma_core::share::decode("preset=head-lock&q=0,0,0,0,0,0&t=1");
+    assert!(shared.moment.is_none());
+    assert!(problems.iter().any(|p| p.contains("needs all three")), "{problems:?}");
+    let (shared, problems) = puma_core::share::decode("q=0,0,0,0,0,0&dq=0,0,0,0,0,500&t=1");
+    assert!(shared.moment.is_none());
+    assert!(problems.iter().any(|p| p.starts_with("dq=") && p.contains("out of range")), "{problems:?}");
+}
