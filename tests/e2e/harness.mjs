@@ -135,3 +135,15 @@ export function labSuite(options = {}, setup = async () => ({})) {
   });
   return suite;
 }
+
+/** Shows the panel's tab `name` ("run", "settings", "code", "method") and waits until its panel shows. */
+export async function showTab(page, name) {
+  await page.click(`[data-tab="${name}"]`);
+  await page.waitForSelector(`[data-tabpanel="${name}"]:not([hidden])`);
+}
+
+/** Shows the tab that holds the element `selector` (when that tab is hidden), so that it can be clicked. */
+export async function reveal(page, selector) {
+  const tab = await page.$eval(selector, (e) => e.closest('[data-tabpanel]')?.dataset.tabpanel);
+  if (tab && await page.isHidden(`[data-tabpanel="${tab}"]`)) await showTab(page, tab);
+}

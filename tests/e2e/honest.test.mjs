@@ -4,7 +4,7 @@
 // goal can be typed (position and roll-pitch-yaw), beside the pose the arm has now.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, frames, screenshot, elementShot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, elementShot, reveal } from './harness.mjs';
 
 const suite = labSuite();
 const paused = async (page) => (await page.getAttribute('[data-action="pause"]', 'aria-pressed')) === 'true';
@@ -12,6 +12,7 @@ const state = (page) => page.evaluate(() => window.lab.state());
 
 test('after clicking a checkbox or a button, Space pauses and 2 loads scenario 2', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await reveal(page, '[data-setting="torqueLimit"]');
     await page.click('[data-setting="torqueLimit"]');
     await frames(page);
     assert.equal(await page.isChecked('[data-setting="torqueLimit"]'), true, 'the click ticked it');
@@ -53,6 +54,7 @@ test('after clicking a checkbox or a button, Space pauses and 2 loads scenario 2
     assert.equal(await paused(page), false, 'Space after the A/B checkbox');
     assert.equal(await page.isChecked('[data-compare]'), true, 'Space did not untick A/B');
     // A text field keeps its keys.
+    await reveal(page, '[data-setting="vMax"]');
     await page.click('[data-setting="vMax"]');
     await page.keyboard.press('2');
     await frames(page);
@@ -94,6 +96,7 @@ test('a divergence shows a banner over the view with the whole message; Reset cl
 
 test('with handling unticked the A/B line and the status strip say both arms run without it; A/B is in the link', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.uncheck('[data-setting="singularityHandling"]');
     await page.check('[data-compare]');
     await page.click('[data-preset="ready-all-three"]');
@@ -109,6 +112,7 @@ test('with handling unticked the A/B line and the status strip say both arms run
     await screenshot(page, 'honest-ab-handling-off');
     // With handling ticked the solid arm is named for it (in the status strip, once a reset cleared the
     // peak the plain law produced: until then the strip says the peak came from both laws).
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.check('[data-setting="singularityHandling"]');
     await page.waitForFunction(() => /solid arm, handling on: .* · red arm, handling off: /.test(document.querySelector('#comparison-readout').textContent));
     await page.waitForFunction(() => /solid, since reset, under handling (on and off|off \(now handling on\)): .*\nred, handling off: /.test(document.querySelector('.hud-torque').textContent));

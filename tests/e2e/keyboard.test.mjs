@@ -2,7 +2,7 @@
 // lists them, an accessible name on every control, and a usable page at 1280×800 and on a narrow window.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, frames, screenshot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, reveal } from './harness.mjs';
 
 const suite = labSuite();
 const time = (page) => page.evaluate(() => window.lab.state().time);
@@ -41,6 +41,7 @@ test('shortcuts pause, step, reset, switch modes and load scenarios; not while t
     // Typing in a field does not trigger shortcuts.
     await page.keyboard.press('f');
     await frames(page);
+    await reveal(page, '[data-setting="vMax"]');
     await page.click('[data-setting="vMax"]');
     await page.keyboard.press('g');
     await frames(page);

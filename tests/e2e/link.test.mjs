@@ -2,15 +2,17 @@
 // shared link) restores them; a malformed link restores what it can and says, as text, what it dropped.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, frames, screenshot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, reveal } from './harness.mjs';
 
 const suite = labSuite();
 const ready = (page) => page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 60_000 });
 
 test('the URL hash restores settings, mode, preset and goal after a reload', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await reveal(page, '[data-setting="kpOp"]');
     await page.fill('[data-setting="kpOp"]', '300');
     await page.press('[data-setting="kpOp"]', 'Enter');
+    await reveal(page, '[data-setting="torqueLimit"]');
     await page.check('[data-setting="torqueLimit"]');
     await page.click('[data-preset="ready-all-three"]');
     await page.waitForFunction(() => location.hash.includes('preset=ready-all-three') && location.hash.includes('kpOp=300'));

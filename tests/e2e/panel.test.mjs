@@ -3,7 +3,7 @@
 // basic test fails, the scenario buttons, the joint-goal sliders, the live plots and the A/B arm.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, frames, screenshot, elementShot, pixel } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, elementShot, pixel, reveal } from './harness.mjs';
 
 const suite = labSuite();
 const active = (page, name) => page.getAttribute(`[data-singularity="${name}"]`, 'data-active');
@@ -24,19 +24,23 @@ test('each mode button switches the mode', async () => {
 
 test('settings round-trip to lab.settings(), and a bad number is refused with a reason', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await reveal(page, '[data-setting="kpJoint"]');
     await page.fill('[data-setting="kpJoint"]', '300');
     await page.press('[data-setting="kpJoint"]', 'Enter');
+    await reveal(page, '[data-setting="torqueLimit"]');
     await page.check('[data-setting="torqueLimit"]');
     await frames(page);
     let s = await page.evaluate(() => window.lab.settings());
     assert.deepEqual(s.kpJoint, [300, 300, 300, 300, 300, 300]);
     assert.equal(s.torqueLimit, true);
+    await reveal(page, '[data-setting="singularityBound.elbow"]');
     await page.fill('[data-setting="singularityBound.elbow"]', '0.1');
     await page.press('[data-setting="singularityBound.elbow"]', 'Enter');
     await frames(page);
     assert.equal((await page.evaluate(() => window.lab.settings())).singularityBound.elbow, 0.1);
     // A bad value: refused, the reason shown, the old value back in the field, nothing changed.
     const before = JSON.stringify(await page.evaluate(() => window.lab.settings()));
+    await reveal(page, '[data-setting="kvJoint"]');
     await page.fill('[data-setting="kvJoint"]', '-5');
     await page.press('[data-setting="kvJoint"]', 'Enter');
     await frames(page);
@@ -80,6 +84,7 @@ test('with handling off a singular preset shows red torque bars; with handling o
       }
       return most;
     };
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.uncheck('[data-setting="singularityHandling"]');
     await page.click('[data-preset="ready-all-three"]');
     const off = await watch(8, (n) => n > 0);
@@ -88,6 +93,7 @@ test('with handling off a singular preset shows red torque bars; with handling o
     await page.waitForFunction(() => document.querySelector('.hud-torque').dataset.over === 'true', null, { timeout: 5000 });
     assert.match(await page.textContent('.hud-torque'), /over the limit/);
     await screenshot(page, 'panel-handling-off-red-bars');
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.check('[data-setting="singularityHandling"]');
     await page.click('[data-preset="ready-all-three"]');
     const on = await watch(4, () => false);
@@ -199,6 +205,7 @@ test('every setting control round-trips to lab.settings(), the per-joint entries
       const selector = `[data-setting="${c.name}"]`;
       const before = await page.evaluate(() => window.lab.settings());
       if (c.type === 'checkbox') {
+        await reveal(page, selector);
         await page.click(selector);
         await frames(page);
         const after = await page.evaluate(() => window.lab.settings());
@@ -206,6 +213,7 @@ test('every setting control round-trips to lab.settings(), the per-joint entries
         continue;
       }
       const value = Number((c.min + (0.2 + 0.05 * (k % 7)) * (c.max - c.min)).toPrecision(3));
+      await reveal(page, selector);
       await page.fill(selector, String(value));
       await page.press(selector, 'Enter');
       await frames(page);

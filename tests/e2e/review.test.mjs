@@ -4,7 +4,7 @@
 // window and is opaque; the loaded scenario is marked and named.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, withLab, frames, screenshot, elementShot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, elementShot, reveal } from './harness.mjs';
 
 const suite = labSuite();
 const state = (page) => page.evaluate(() => window.lab.state());
@@ -15,12 +15,14 @@ const stripMatches = (page, pattern) => page.waitForFunction(
 test('the status strip names the law(s) the peak since the reset came from; the plot notes it off scale, short', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     // Handling off from the preset's start, so that the plain law alone produces the peak.
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.uncheck('[data-setting="singularityHandling"]');
     await page.click('[data-preset="approach-past-head"]');
     await page.waitForFunction(() => window.lab.state().diverged, null, { timeout: 30_000 });
     await stripMatches(page, /stopped/);
     assert.match(await strip(page), /^handling off: peak \|τ\|\/limit [\d.]+ · over the limit: the basic test fails · stopped$/);
     // Ticking handling back on after the divergence: the peak is still the plain law's, and the strip says so.
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.check('[data-setting="singularityHandling"]');
     await stripMatches(page, /now handling on/);
     const after = await strip(page);
@@ -40,6 +42,7 @@ test('the status strip names the law(s) the peak since the reset came from; the 
     await stripMatches(page, /^handling on: peak/);
     // Unticking mid-run: the peak since the reset came from both laws.
     await page.waitForFunction(() => window.lab.state().time > 0.2);
+    await reveal(page, '[data-setting="singularityHandling"]');
     await page.uncheck('[data-setting="singularityHandling"]');
     await stripMatches(page, /^since reset, under handling on and off: peak/);
     assert.deepEqual(errors, [], errors.join('\n'));

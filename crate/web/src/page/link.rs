@@ -1,7 +1,7 @@
 //! The shareable link: the page's URL hash and the lab kept in step (`share` encodes and decodes).
 
 use super::View;
-use puma_core::session::Command;
+use puma_core::session::{Command, Session};
 use wasm_bindgen::JsValue;
 
 impl View {
@@ -17,8 +17,13 @@ impl View {
             let text = location_hash.trim_start_matches('#');
             if !text.is_empty() {
                 let (shared, problems) = puma_core::share::decode(text);
+                let moment = shared.moment.is_some();
                 // A restore counts as a reset (the trail, history and comparison restart); it cannot fail.
                 let _ = self.session.apply(Command::Restore(Box::new(shared)));
+                // A moment opens paused on what the sender saw.
+                if moment {
+                    let _ = self.session.apply(Command::Pause(Some(true)));
+                }
                 if let Some(panel) = self.panel.as_mut() {
                     panel.notice(&problems);
                 }
@@ -39,4 +44,14 @@ impl View {
             }
         }
     }
+}
+
+/// The page's address with the hash of `session`'s moment (`share::encode_moment`).
+pub(super) fn moment_url(session: &Session) -> String {
+    let hash = puma_core::share::encode_moment(session.lab(), session.comparison().is_some());
+    let base = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .map(|href| href.split('#').next().unwrap_or_default().to_owned())
+        .unwrap_or_default();
+    format!("{base}#{hash}")
 }

@@ -180,11 +180,12 @@ impl View {
         Gizmo::new(self.goal.position, self.camera.eye())
     }
 
-    /// Takes the goal, and whether the gizmo shows (not in joint-space modes), from the lab.
+    /// Takes the goal, and whether the gizmo shows, from the lab: only in the modes that steer to it
+    /// (ngoto, goto, track); the holds, the joint modes and float ignore it, so it is hidden there.
     fn follow(&mut self) {
         let lab = self.session.lab();
         self.goal = *lab.goal();
-        self.gizmo_shown = !lab.mode().is_joint_space();
+        self.gizmo_shown = lab.mode().seeks_goal();
     }
 
     /// Applies what the panel's controls asked for since the last frame, each intent read against the
@@ -207,6 +208,10 @@ impl View {
                     panel.goal_applied(result, self.session.lab().goal());
                 }
                 Some(Emitted::ResetView) => self.camera = OrbitCamera::default(),
+                Some(Emitted::ShareMoment) => {
+                    let _ = self.session.apply(Command::Pause(Some(true)));
+                    panel.moment_shared(&link::moment_url(&self.session));
+                }
                 None => {}
             }
         }

@@ -17,15 +17,19 @@ use web_sys::{Document, Element};
 
 mod banner;
 mod goal;
+mod guide;
 mod hud;
 mod joint_goal;
 mod keys;
+mod legend;
 mod locks;
+mod method;
 mod modes;
 mod readouts;
 mod run;
 mod scenarios;
 mod settings_form;
+mod tabs;
 
 /// What a panel control (or key) asked for, as the DOM event gave it.
 #[derive(Clone, Debug)]
@@ -51,6 +55,16 @@ pub enum Intent {
     Compare(Option<bool>),
     /// Collapse or expand the panel (the view takes the whole width).
     TogglePanel,
+    /// Show tab i of `tabs::TABS` (and move the focus to its button when true).
+    Tab(usize, bool),
+    /// Clear the lab steps' ticks.
+    GuideStartOver,
+    /// Hide the first-visit hint for good.
+    DismissHint,
+    /// Load the scenario the lab was last loaded from again (the home pose when none).
+    Restart,
+    /// Pause and make a link to the moment on screen.
+    ShareMoment,
 }
 
 /// What the panel asks of the page, for one intent.
@@ -65,6 +79,8 @@ pub enum Emitted {
     Goal(puma_core::control::Pose),
     /// Put the camera back where it started.
     ResetView,
+    /// Pause, and hand the page's link to this moment back with `Panel::moment_shared`.
+    ShareMoment,
 }
 
 /// The panel's event listeners and the intents they queue.
@@ -107,6 +123,9 @@ pub struct Panel {
     scenarios: scenarios::Scenarios,
     settings: settings_form::SettingsForm,
     keys: keys::Keyboard,
+    tabs: tabs::Tabs,
+    guide: guide::Guide,
+    method: method::Method,
     /// The status strip over the 3D view, when the page has a `.stage`.
     hud: Option<hud::Hud>,
     /// The banner over the view while the lab has stopped, when the page has a `.stage`.
@@ -115,7 +134,14 @@ pub struct Panel {
     /// the next frame writes (0 to `READOUT_EVERY` − 1).
     pending_peak: Joints,
     frames_since_readout: u32,
+    /// Readout refreshes since the panel was built (the Method tab's terms are written every
+    /// `METHOD_EVERY` of them).
+    method_frames: u32,
 }
+
+/// The Method tab's terms are rewritten every this many readout refreshes (about four times a second):
+/// often enough to follow the arm, slowly enough to read, and marked while they change.
+const METHOD_EVERY: u32 = 4;
 
 /// The numeric readouts, the bars (with the status strip), the plots and the A/B line are each rewritten
 /// every this many frames (about 15 times a second, as fast as numbers can be read), one of them per frame;
@@ -197,15 +223,39 @@ impl Panel {
         let root = document.get_element_by_id("panel")?;
         let d = document;
         let mut events = Events { intents: Rc::new(RefCell::new(Vec::new())), listeners: Vec::new() };
-        let run = run::RunControls::new(d, &root, &mut events);
-        let modes = modes::ModeButtons::new(d, &root, &mut events);
-        let locks = locks::Singularities::new(d, &root);
-        let readouts = readouts::Readouts::new(d, &root);
-        let plots = Plots::new(d, &section(d, &root, "Plots (last 10 s)"));
-        let joint_goal = joint_goal::JointGoal::new(d, &root, &mut events);
-        let goal = goal::GoalForm::new(d, &root, &mut events);
-        let scenarios = scenarios::Scenarios::new(d, &root, &mut events);
-        let settings = settings_form::SettingsForm::new(d, &root, &mut events);
+        let tabs = tabs::Tabs::new(d, &root, &mut events);
+        // The Run tab keeps the experiment together: the steps, the scenarios, the switches, the lights and
+        // the torque plot first (in view without scrolling), then the run controls, modes, state and goals.
+        let run_tab = tabs.panel("run");
+        let guide = guide::Guide::new(d, run_tab, &mut events);
+        let scenarios = scenarios::Scenarios::new(d, run_tab, &mut events);
+        let switches = element(d, "div", "switches", "");
+        switches.set_attribute("data-switches", "").ok();
+        append(run_tab, &switches);
+        let locks = locks::Singularities::new(d, run_tab);
+        let plots = Plots::new(d, &section(d, run_tab, "Plots (last 10 s)"));
+        let run = run::RunControls::new(d, run_tab, &mut events);
+        let modes = modes::ModeButtons::new(d, run_tab, &mut events);
+        let readouts = readouts::Readouts::new(d, run_tab);
+        let joint_goal = joint_goal::JointGoal::new(d, run_tab, &mut events);
+        let goal = goal::GoalForm::new(d, run_tab, &mut events);
+        legend::legend(d, run_tab);
+        let settings = settings_form::SettingsForm::new(d, tabs.panel("settings"), &switches, &mut events);
+        let code_tab = tabs.panel("code");
+        let code = element(d, "div", "", "");
+        code.set_id("code-tab");
+        append(
+            &code,
+            &element(
+                d,
+                "p",
+                "measures",
+                "Here you will write the handout's three functions (GetNonsingularSelection, GetEscapeTorque, \
+                 OpDynamics) in JavaScript, run them on the arm and see how they grade.",
+            ),
+        );
+        append(code_tab, &code);
+        let method = method::Method::new(d, tabs.panel("method"));
         let keys = keys::Keyboard::new(d, &mut events);
         let hud = hud::Hud::new(d);
         let banner = banner::Banner::new(d, &mut events);
@@ -222,10 +272,14 @@ impl Panel {
             scenarios,
             settings,
             keys,
+            tabs,
+            guide,
+            method,
             hud,
             banner,
             pending_peak: Joints::zeros(),
             frames_since_readout: 0,
+            method_frames: 0,
         })
     }
 
@@ -289,17 +343,34 @@ impl Panel {
             },
             Intent::Preset(name) => Emitted::Session(Command::LoadPreset(name)),
             Intent::Reset => Emitted::Session(Command::Reset(None)),
+            Intent::Restart => match lab.preset() {
+                Some(name) => Emitted::Session(Command::LoadPreset(name)),
+                None => Emitted::Session(Command::Reset(None)),
+            },
             Intent::TogglePause => Emitted::Session(Command::Pause(None)),
             Intent::Step => Emitted::Session(Command::Step),
             Intent::Speed(speed) => Emitted::Session(Command::SetSpeed(speed)),
             Intent::Compare(on) => Emitted::Session(Command::Compare(on)),
             Intent::ResetView => Emitted::ResetView,
+            Intent::ShareMoment => Emitted::ShareMoment,
             Intent::Help(show) => {
                 self.keys.help(show);
                 return None;
             }
             Intent::TogglePanel => {
                 self.keys.toggle_panel(&self.document);
+                return None;
+            }
+            Intent::Tab(i, focus) => {
+                self.tabs.select(i, focus);
+                return None;
+            }
+            Intent::GuideStartOver => {
+                self.guide.start_over();
+                return None;
+            }
+            Intent::DismissHint => {
+                self.guide.dismiss_hint();
                 return None;
             }
         })
@@ -320,6 +391,11 @@ impl Panel {
         self.settings.show(&self.document, now);
     }
 
+    /// Shows the link to the moment just shared.
+    pub fn moment_shared(&self, url: &str) {
+        self.run.show_share(url);
+    }
+
     /// Shows how a typed goal fared: the refusal's reason under the fields (cleared when accepted), and
     /// after a refusal the goal the lab `kept` back in the fields.
     pub fn goal_applied(&mut self, result: Result<(), String>, kept: &puma_core::control::Pose) {
@@ -335,7 +411,7 @@ impl Panel {
         let lab = session.lab();
         self.modes.show(lab.mode());
         let locks = lab.locks();
-        self.locks.show_lights([locks.head, locks.elbow, locks.wrist]);
+        self.locks.show_lights([locks.head, locks.elbow, locks.wrist], lab.ticks());
         self.run.show(session.paused(), session.speed());
         self.keys.set_speed(session.speed());
         self.scenarios.show_comparing(session.comparison().is_some());
@@ -353,6 +429,8 @@ impl Panel {
                 }
                 self.locks.show_measures(lab);
                 self.readouts.show(lab, session.real_time_factor(), session.paused());
+                self.guide.follow(session);
+                self.settings.show_blend_note(lab.settings());
             }
             1 => {
                 let peak = std::mem::replace(&mut self.pending_peak, Joints::zeros());
@@ -366,7 +444,14 @@ impl Panel {
                     plots.draw(session.history());
                 }
             }
-            _ => self.scenarios.show_comparison(lab, session.comparison()),
+            _ => {
+                self.scenarios.show_comparison(lab, session.comparison());
+                // The Method tab's terms, a few times a second while it shows.
+                self.method_frames += 1;
+                if self.tabs.showing("method") && self.method_frames.is_multiple_of(METHOD_EVERY) {
+                    self.method.show(lab);
+                }
+            }
         }
         self.frames_since_readout = (self.frames_since_readout + 1) % READOUT_EVERY;
     }

@@ -18,7 +18,7 @@ const GRID_COLOUR: &str = "#232b38";
 const TEXT_COLOUR: &str = "#8a93a3";
 const LIMIT_COLOUR: &str = "#e0443a";
 /// The canvas's CSS height [px] (three panes).
-const CSS_HEIGHT: f64 = 246.0;
+const CSS_HEIGHT: f64 = 216.0;
 const PANES: usize = 3;
 /// Space for a pane's title above its plot area, and on the left for the axis labels [CSS px].
 const TITLE: f64 = 14.0;
@@ -59,6 +59,7 @@ impl Plots {
     pub fn new(document: &Document, parent: &Element) -> Option<Self> {
         let canvas: HtmlCanvasElement = document.create_element("canvas").ok()?.dyn_into().ok()?;
         canvas.set_id("plots");
+        canvas.set_attribute("data-plot", "torque").ok();
         canvas.set_attribute("role", "img").ok();
         canvas.set_attribute(
             "aria-label",

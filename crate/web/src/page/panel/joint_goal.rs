@@ -27,7 +27,7 @@ impl JointGoal {
             // Continuous: a fixed step would snap values to the range's minimum plus multiples of it.
             input.set_attribute("step", "any").ok();
             input.set_attribute("data-joint-goal", &i.to_string()).ok();
-            input.set_attribute("aria-label", &format!("joint {} goal [rad]", i + 1)).ok();
+            input.set_attribute("aria-label", &format!("joint {} goal [°]", i + 1)).ok();
             append(&row, &input);
             let value = element(d, "span", "unit", "");
             append(&row, &value);
@@ -46,7 +46,9 @@ impl JointGoal {
         if self.shown != Some(*goal) {
             for (i, (input, value)) in self.sliders.iter().enumerate() {
                 input.set_value(&goal[i].to_string());
-                value.set_text_content(Some(&format!("{:.1}°", goal[i].to_degrees())));
+                let degrees = format!("{:.1}°", goal[i].to_degrees());
+                input.set_attribute("aria-valuetext", &degrees).ok();
+                value.set_text_content(Some(&degrees));
             }
             self.shown = Some(*goal);
         }

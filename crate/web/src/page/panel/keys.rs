@@ -10,16 +10,17 @@ use web_sys::{Document, Element};
 
 /// The keyboard shortcuts as the help lists them: the key and what it does (`command_for_key` maps the
 /// keys).
-const SHORTCUTS: [(&str, &str); 15] = [
+const SHORTCUTS: [(&str, &str); 16] = [
     ("Space", "pause / run"),
     (".", "step one servo tick (while paused)"),
-    ("R", "reset to the home pose"),
+    ("R", "restart the loaded scenario (the home pose when none is loaded)"),
     ("F", "float mode"),
     ("H", "hold mode (hold the current pose)"),
     ("J", "jgoto mode (joint goal)"),
     ("G", "goto mode (operational-space goal)"),
     ("T", "track mode (trajectory to the goal)"),
-    ("1 – 9", "load scenario 1 – 9"),
+    ("1 – 9, 0", "load scenario 1 – 10 (in the order of the buttons)"),
+    ("Shift + 1 – 3", "load scenario 11 – 13"),
     ("B", "A/B: a translucent second arm with singularity handling off"),
     ("V", "reset the camera"),
     ("P", "collapse or expand the panel"),
@@ -30,7 +31,7 @@ const SHORTCUTS: [(&str, &str); 15] = [
 
 /// The lab in a few steps, for the help overlay.
 const LAB_STEPS: [&str; 6] = [
-    "Pick a scenario (a button under Scenarios, or 1 – 9): the arm starts a few degrees inside a lock (or, \
+    "Pick a scenario (a button under Scenarios, or 1 – 9, 0 and Shift + 1 – 3): the arm starts a few degrees inside a lock (or, \
      for the approach scenarios, outside one) in goto mode.",
     "Watch it with singularity handling on: the lock lights, the escape, the torque bars staying green.",
     "A light comes on at its bound and n′ counts the directions still controlled (6 minus the lit locks). \
@@ -45,8 +46,24 @@ const LAB_STEPS: [&str; 6] = [
 /// The speeds the + and − keys step through (simulated seconds per real second).
 const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0];
 
-/// What key `key` asks for, with the speed now `speed`.
-fn command_for_key(key: &str, speed: f64) -> Option<Intent> {
+/// The scenario a digit key loads: `code` is the key's position ("Digit1" … "Digit0"), whatever the
+/// keyboard layout prints there; 1 – 9 and 0 load scenarios 1 – 10, and with Shift 1 – 3 load 11 – 13.
+fn scenario_for_key(code: &str, shift: bool) -> Option<&'static str> {
+    let digit: usize = code.strip_prefix("Digit")?.parse().ok()?;
+    let n = match (digit, shift) {
+        (0, false) => 10,
+        (d, false) => d,
+        (d @ 1..=9, true) => 10 + d,
+        _ => return None,
+    };
+    Some(puma_core::presets::presets().get(n - 1)?.name)
+}
+
+/// What key `key` (at position `code`, Shift held or not) asks for, with the speed now `speed`.
+fn command_for_key(key: &str, code: &str, shift: bool, speed: f64) -> Option<Intent> {
+    if let Some(name) = scenario_for_key(code, shift) {
+        return Some(Intent::Preset(name));
+    }
     let step = |up: bool| {
         let next = if up {
             SPEEDS.iter().copied().find(|s| *s > speed + 1e-9).unwrap_or(speed)
@@ -58,7 +75,7 @@ fn command_for_key(key: &str, speed: f64) -> Option<Intent> {
     Some(match key {
         " " => Intent::TogglePause,
         "." => Intent::Step,
-        "r" | "R" => Intent::Reset,
+        "r" | "R" => Intent::Restart,
         "f" | "F" => Intent::Mode(Mode::Float),
         "h" | "H" => Intent::Mode(Mode::Hold),
         "j" | "J" => Intent::Mode(Mode::JGoto),
@@ -71,10 +88,7 @@ fn command_for_key(key: &str, speed: f64) -> Option<Intent> {
         "-" => step(false),
         "?" => Intent::Help(None),
         "Escape" => Intent::Help(Some(false)),
-        digit => {
-            let n: usize = digit.parse().ok().filter(|n| (1..=9).contains(n))?;
-            Intent::Preset(puma_core::presets::presets().get(n - 1)?.name)
-        }
+        _ => return None,
     })
 }
 
@@ -160,7 +174,7 @@ impl Keyboard {
             if is_text_field(e.target()) {
                 return None;
             }
-            let command = command_for_key(&e.key(), key_speed.get())?;
+            let command = command_for_key(&e.key(), &e.code(), e.shift_key(), key_speed.get())?;
             e.prevent_default();
             Some(command)
         });

@@ -11,6 +11,10 @@ pub(super) struct Singularities {
     lights: Vec<Element>,
     measures: Element,
     shown: Option<[bool; 3]>,
+    /// Which locks were lit since the lab's tick count last went back (a reset or a scenario), and that
+    /// count: a dim latch, so that a lock lit for half a second is still seen afterwards.
+    was_lit: [bool; 3],
+    ticks: u64,
 }
 
 impl Singularities {
@@ -21,18 +25,34 @@ impl Singularities {
             let light = element(d, "div", "light", label);
             light.set_attribute("data-singularity", name).ok();
             light.set_attribute("data-active", "false").ok();
+            light.set_attribute("data-was-lit", "false").ok();
             light.set_attribute("role", "status").ok();
+            light.set_attribute(
+                "title",
+                "Lit while this lock's flag is set; a dim outline afterwards: it was lit since the last reset",
+            )
+            .ok();
             append(&sing, &light);
             lights.push(light);
         }
         let measures = element(d, "div", "measures", "");
         measures.set_id("singularity-measures");
         append(&sing, &measures);
-        Self { lights, measures, shown: Some([false; 3]) }
+        Self { lights, measures, shown: Some([false; 3]), was_lit: [false; 3], ticks: 0 }
     }
 
-    /// Lights the locks that are on: head, elbow, wrist (when they changed).
-    pub(super) fn show_lights(&mut self, locks: [bool; 3]) {
+    /// Lights the locks that are on: head, elbow, wrist (when they changed), and latches each lit one
+    /// (`data-was-lit`) until the lab's tick count `ticks` goes back.
+    pub(super) fn show_lights(&mut self, locks: [bool; 3], ticks: u64) {
+        let restarted = ticks < self.ticks;
+        self.ticks = ticks;
+        let was_lit = if restarted { locks } else { std::array::from_fn(|k| self.was_lit[k] || locks[k]) };
+        if was_lit != self.was_lit {
+            for (light, lit) in self.lights.iter().zip(was_lit) {
+                light.set_attribute("data-was-lit", flag(lit)).ok();
+            }
+            self.was_lit = was_lit;
+        }
         if self.shown != Some(locks) {
             for (light, active) in self.lights.iter().zip(locks) {
                 light.set_attribute("data-active", flag(active)).ok();
@@ -54,7 +74,11 @@ impl Singularities {
             light
                 .set_attribute(
                     "title",
-                    &format!("the law applies {} of this lock's treatment", percent(weight)),
+                    &format!(
+                        "the law applies {} of this lock's treatment; lit while the flag is set, a dim \
+                         outline afterwards: lit since the last reset",
+                        percent(weight)
+                    ),
                 )
                 .ok();
         }

@@ -18,6 +18,10 @@ pub(super) struct Readouts {
     /// Readout refreshes each bar stays red after its joint's demand exceeded the limit (a peak hold, so
     /// that a one-tick spike is seen).
     red_hold: [u32; 6],
+    /// The line under the bars naming each joint over its limit and by how much, and what each red bar's
+    /// joint last asked for (|τ|/limit and |τ| [N·m]).
+    over: Element,
+    over_peak: [(f64, f64); 6],
 }
 
 impl Readouts {
@@ -51,7 +55,11 @@ impl Readouts {
             bars.push((bar, value));
             joints.push((q, dq));
         }
-        Self { line, joints, bars, red_hold: [0; 6] }
+        let over = element(d, "div", "over", "");
+        over.set_attribute("data-torque-over", "").ok();
+        over.set_attribute("role", "status").ok();
+        append(&state, &over);
+        Self { line, joints, bars, red_hold: [0; 6], over, over_peak: [(0.0, 0.0); 6] }
     }
 
     /// Writes the state line and each joint's q and q̇.
@@ -84,6 +92,7 @@ impl Readouts {
     /// second) when it exceeded the limit with the limit switch off.
     pub(super) fn show_bars(&mut self, lab: &Lab, peak: &Joints) {
         let settings = lab.settings();
+        let hold_was_zero: [bool; 6] = std::array::from_fn(|i| self.red_hold[i] == 0);
         for (i, (bar, value)) in self.bars.iter().enumerate() {
             let ratio = peak[i].abs() / settings.torque_limits[i];
             // A transform, not a width: it changes no layout.
@@ -95,10 +104,28 @@ impl Readouts {
                 hold.saturating_sub(1)
             };
             bar.set_attribute("data-over", flag(*hold > 0)).ok();
+            if *hold == RED_HOLD_REFRESHES {
+                let (kept, _) = self.over_peak[i];
+                if ratio > kept || hold_was_zero[i] {
+                    self.over_peak[i] = (ratio, peak[i].abs());
+                }
+            }
             // A diverging law asks for 10⁵ N·m and more: in powers of ten then, so the column stays narrow.
             let text =
                 if peak[i].abs() < 1e4 { format!("{:+.1}", peak[i]) } else { format!("{:+.1e}", peak[i]) };
             value.set_text_content(Some(&text));
         }
+        let over: Vec<String> = (0..6)
+            .filter(|&i| self.red_hold[i] > 0)
+            .map(|i| {
+                let (ratio, tau) = self.over_peak[i];
+                format!(
+                    "joint {} over its limit: {ratio:.2}× ({tau:.3e} N·m asked, limit {} N·m)",
+                    i + 1,
+                    settings.torque_limits[i]
+                )
+            })
+            .collect();
+        self.over.set_text_content(Some(&over.join("\n")));
     }
 }

@@ -34,14 +34,17 @@ impl Scenarios {
         }
         append(&presets, &grid);
         let wrapper = element(d, "label", "flag", "");
+        wrapper
+            .set_attribute(
+                "title",
+                "Run a second, translucent red arm from the same start with singularity handling off (key B)",
+            )
+            .ok();
         let compare: HtmlInputElement = d.create_element("input").expect("input").dyn_into().expect("input");
         compare.set_type("checkbox");
         compare.set_attribute("data-compare", "").ok();
         append(&wrapper, &compare);
-        append(
-            &wrapper,
-            &element(d, "span", "", "A/B: also run a translucent red arm with singularity handling off"),
-        );
+        append(&wrapper, &element(d, "span", "", "A/B: also run a red arm with handling off"));
         append(&presets, &wrapper);
         events.listen(&compare, "change", |e| {
             let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
