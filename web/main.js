@@ -51,7 +51,7 @@ async function boot() {
   });
   canvas.addEventListener('pointermove', (e) => view.pointerMove(e.pointerId, e.offsetX, e.offsetY));
   for (const type of ['pointerup', 'pointercancel']) canvas.addEventListener(type, (e) => view.pointerUp(e.pointerId));
-  canvas.addEventListener('wheel', (e) => { e.preventDefault(); view.wheel(e.deltaY); }, { passive: false });
+  canvas.addEventListener('wheel', (e) => { e.preventDefault(); view.wheelAt(e.deltaY, e.offsetX, e.offsetY); }, { passive: false });
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   document.getElementById('reset-view').addEventListener('click', () => view.resetView());
   document.getElementById('notice-close').addEventListener('click', () => { document.getElementById('notice').hidden = true; });

@@ -119,6 +119,20 @@ impl OrbitCamera {
         }
     }
 
+    /// Zooms by `factor` (> 1 moves away, within 0.3 m and 20 m) toward the point where `ray` (the
+    /// pointer's) meets the plane through the target facing the camera: that point stays under the pointer.
+    pub fn zoom_toward(&mut self, factor: f64, ray: &Ray) {
+        let before = self.distance;
+        self.zoom(factor);
+        let (_, _, forward) = self.axes();
+        let along = ray.direction.dot(&forward);
+        if along > 1e-6 {
+            let point = ray.at((self.target - ray.origin).dot(&forward) / along);
+            // Eye and target scale about `point` by the same factor, so `point` stays on the ray.
+            self.target = point + (self.target - point) * (self.distance / before);
+        }
+    }
+
     /// The ray from the eye through pixel (x, y) of a `width` × `height` viewport (top-left origin).
     pub fn ray(&self, x: f64, y: f64, width: f64, height: f64) -> Ray {
         let (right, up, forward) = self.axes();

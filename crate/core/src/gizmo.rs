@@ -1,5 +1,6 @@
-//! The goal gizmo: three translate arrows, three plane handles and three rotate rings at the goal, all
-//! aligned with the base frame; picking by ray casting and the drags that move the goal (pure, tested).
+//! The goal gizmo: a centre ball, three translate arrows, three plane handles and three rotate rings at the
+//! goal, all aligned with the base frame; picking by ray casting and the drags that move the goal (pure,
+//! tested). The centre moves the goal in the view plane (the plane through it facing the pointer ray).
 
 use crate::camera::Ray;
 use crate::control::Pose;
@@ -15,6 +16,8 @@ pub enum Handle {
     Plane(usize),
     /// Rotate about base axis 0, 1 or 2.
     Ring(usize),
+    /// Translate in the view plane (the centre ball).
+    Center,
 }
 
 /// The gizmo's size relative to the eye's distance, so that it keeps its size on screen.
@@ -25,6 +28,8 @@ pub const PLANE: (f64, f64) = (0.25, 0.45);
 pub const RING: f64 = 0.8;
 /// Pick tolerance, as a multiple of the gizmo size.
 pub const PICK: f64 = 0.07;
+/// The centre ball's pick radius, as a multiple of the gizmo size (the drawn ball is 0.09).
+pub const CENTER: f64 = 0.12;
 
 /// The gizmo at one goal, for one camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,6 +81,11 @@ impl Gizmo {
                 best = Some((t, handle));
             }
         };
+        // The centre ball, where the ray passes closest to the centre.
+        let t = (self.center - ray.origin).dot(&ray.direction);
+        if (ray.at(t) - self.center).norm() < CENTER * self.size {
+            consider(t - CENTER * self.size, Handle::Center);
+        }
         for i in 0..3 {
             if let Some((t, s, gap)) = ray_line(ray, &self.center, &axis(i))
                 && gap < tol
@@ -103,6 +113,7 @@ impl Gizmo {
     pub fn grab_point(&self, handle: Handle) -> Vec3 {
         let c = self.center;
         match handle {
+            Handle::Center => c,
             Handle::Axis(i) => c + axis(i) * (0.65 * ARROW * self.size),
             Handle::Plane(i) => {
                 let mid = 0.5 * (PLANE.0 + PLANE.1) * self.size;
@@ -123,21 +134,24 @@ pub struct Drag {
     pub handle: Handle,
     start: Pose,
     anchor: Vec3,
+    /// The view plane's normal for the centre (the pointer ray's direction when the drag began).
+    normal: Vec3,
 }
 
 impl Drag {
     /// Starts dragging `handle` of a gizmo at `goal` with the pointer ray `ray`.
     pub fn begin(handle: Handle, goal: Pose, ray: &Ray) -> Option<Self> {
-        let anchor = drag_point(handle, &goal.position, ray)?;
-        Some(Self { handle, start: goal, anchor })
+        let normal = ray.direction;
+        let anchor = drag_point(handle, &goal.position, &normal, ray)?;
+        Some(Self { handle, start: goal, anchor, normal })
     }
 
     /// The goal for the pointer ray `ray`: moved along the axis or in the plane, or turned about the
     /// ring's axis; `None` when the ray is parallel to the handle's line or plane.
     pub fn update(&self, ray: &Ray) -> Option<Pose> {
-        let here = drag_point(self.handle, &self.start.position, ray)?;
+        let here = drag_point(self.handle, &self.start.position, &self.normal, ray)?;
         let (position, orientation) = match self.handle {
-            Handle::Axis(_) | Handle::Plane(_) => {
+            Handle::Axis(_) | Handle::Plane(_) | Handle::Center => {
                 (self.start.position + (here - self.anchor), self.start.orientation)
             }
             Handle::Ring(i) => {
@@ -154,9 +168,11 @@ impl Drag {
     }
 }
 
-/// Where the pointer ray meets a handle's line (axis) or plane (plane handle, ring).
-fn drag_point(handle: Handle, center: &Vec3, ray: &Ray) -> Option<Vec3> {
+/// Where the pointer ray meets a handle's line (axis) or plane (plane handle, ring; the view plane of
+/// normal `normal` for the centre).
+fn drag_point(handle: Handle, center: &Vec3, normal: &Vec3, ray: &Ray) -> Option<Vec3> {
     match handle {
+        Handle::Center => ray_plane(ray, center, normal).map(|(_, p)| p),
         Handle::Axis(i) => ray_line(ray, center, &axis(i)).map(|(_, s, _)| center + axis(i) * s),
         Handle::Plane(i) | Handle::Ring(i) => ray_plane(ray, center, &axis(i)).map(|(_, p)| p),
     }

@@ -392,7 +392,7 @@ impl Scene {
             Vec3::z(),
             0.09 * size,
             0.06 * size,
-            if view.reachable { [0.95; 3] } else { UNREACHABLE_COLOR },
+            color(Handle::Center, if view.reachable { [0.95; 3] } else { UNREACHABLE_COLOR }),
         ));
     }
 

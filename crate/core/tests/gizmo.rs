@@ -115,3 +115,46 @@ fn reachability_matches_forward_kinematics() {
     assert!(!reachable(&Vec3::new(0.9, 0.3, 0.2)), "0.95 m away is beyond reach");
     assert!(!reachable(&Vec3::new(0.05, 0.05, 0.5)), "inside the shoulder-offset cylinder is unreachable");
 }
+
+#[dual_test]
+fn the_centre_ball_moves_the_goal_in_the_view_plane_under_the_pointer() {
+    let camera = OrbitCamera::default();
+    let goal = Pose::of(&Kinematics::new(&puma_core::Joints::new(0.3, -0.8, 0.9, 0.5, -0.7, 0.2)));
+    let gizmo = Gizmo::new(goal.position, camera.eye());
+    let grab = ray_through(&camera, &gizmo.grab_point(Handle::Center));
+    assert_eq!(gizmo.pick(&grab), Some(Handle::Center), "the centre's grab point picks the centre");
+    let drag = Drag::begin(Handle::Center, goal, &grab).expect("a drag");
+    let [x, y] = camera.project(&goal.position, W, H).unwrap();
+    for (dx, dy) in [(40.0, 0.0), (0.0, -55.0), (-70.0, 30.0)] {
+        let ray = camera.ray(x + dx, y + dy, W, H);
+        let moved = drag.update(&ray).expect("the view plane faces the ray");
+        let shift = moved.position - goal.position;
+        assert!(shift.dot(&grab.direction).abs() < 1e-9, "in the view plane: {shift:?}");
+        assert!(shift.norm() > 0.01, "moved {shift:?} for ({dx}, {dy}) px");
+        let miss = (moved.position - ray.origin).cross(&ray.direction).norm();
+        assert!(miss < 1e-9, "the goal stays under the pointer (misses by {miss:e} m)");
+        assert_eq!(moved.orientation, goal.orientation, "the centre does not turn the goal");
+    }
+}
+
+#[dual_test]
+fn the_wheel_zooms_toward_the_point_under_the_pointer() {
+    let mut camera = OrbitCamera::default();
+    let (x, y) = (900.0, 200.0);
+    let ray = camera.ray(x, y, W, H);
+    let forward = (camera.target - camera.eye()).normalize();
+    let point = ray.at((camera.target - ray.origin).dot(&forward) / ray.direction.dot(&forward));
+    let before = camera.distance;
+    camera.zoom_toward(0.7, &ray);
+    assert!((camera.distance - 0.7 * before).abs() < 1e-12, "zoomed in by 0.7");
+    let [px, py] = camera.project(&point, W, H).unwrap();
+    assert!(
+        (px - x).abs() < 1e-6 && (py - y).abs() < 1e-6,
+        "the point stays at ({x}, {y}), now ({px}, {py})"
+    );
+    // Toward the middle of the view the target does not move (the old zoom toward the base's target).
+    let mut centred = OrbitCamera::default();
+    let target = centred.target;
+    centred.zoom_toward(1.3, &centred.ray(W / 2.0, H / 2.0, W, H));
+    assert!((centred.target - target).norm() < 1e-9);
+}

@@ -15,10 +15,26 @@ use wasm_bindgen::prelude::*;
 /// One pointer event, in canvas CSS pixels.
 #[derive(Clone, Copy, Debug)]
 pub(super) enum Input {
-    Down { id: i32, x: f64, y: f64, button: i16, shift: bool },
-    Move { id: i32, x: f64, y: f64 },
-    Up { id: i32 },
-    Wheel { delta: f64 },
+    Down {
+        id: i32,
+        x: f64,
+        y: f64,
+        button: i16,
+        shift: bool,
+    },
+    Move {
+        id: i32,
+        x: f64,
+        y: f64,
+    },
+    Up {
+        id: i32,
+    },
+    /// The wheel, with the pointer's canvas position when known.
+    Wheel {
+        delta: f64,
+        at: Option<(f64, f64)>,
+    },
     ResetView,
 }
 
@@ -72,10 +88,19 @@ impl View {
         self.inputs.push(Input::Up { id });
     }
 
-    /// The wheel turned by `delta` (pixels; positive zooms out).
+    /// The wheel turned by `delta` (pixels; positive zooms out), zooming toward the view's middle.
     pub fn wheel(&mut self, delta: f64) {
         if delta.is_finite() {
-            self.inputs.push(Input::Wheel { delta });
+            self.inputs.push(Input::Wheel { delta, at: None });
+        }
+    }
+
+    /// The wheel turned by `delta` (pixels; positive zooms out) with the pointer at canvas CSS pixel
+    /// (x, y): the zoom goes toward what is under the pointer.
+    #[wasm_bindgen(js_name = wheelAt)]
+    pub fn wheel_at(&mut self, delta: f64, x: f64, y: f64) {
+        if delta.is_finite() && x.is_finite() && y.is_finite() {
+            self.inputs.push(Input::Wheel { delta, at: Some((x, y)) });
         }
     }
 
@@ -179,7 +204,11 @@ impl View {
                 self.gesture = Gesture::Idle;
                 self.set_cursor();
             }
-            Input::Wheel { delta } => self.camera.zoom((delta * 0.001).exp()),
+            Input::Wheel { delta, at: None } => self.camera.zoom((delta * 0.001).exp()),
+            Input::Wheel { delta, at: Some((x, y)) } => {
+                let ray = self.ray(x, y);
+                self.camera.zoom_toward((delta * 0.001).exp(), &ray);
+            }
             Input::ResetView => self.camera = OrbitCamera::default(),
         }
     }

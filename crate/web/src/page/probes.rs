@@ -85,14 +85,15 @@ impl View {
         out
     }
 
-    /// The gizmo handle under the pointer (highlighted): "x", "y", "z", "rx", "ry", "rz", "yz", "zx",
-    /// "xy", or "" for none; for tests and tools.
+    /// The gizmo handle under the pointer (highlighted): "center", "x", "y", "z", "rx", "ry", "rz", "yz",
+    /// "zx", "xy", or "" for none; for tests and tools.
     #[wasm_bindgen(getter)]
     pub fn hovered(&self) -> String {
         match self.hovered {
             Some(Handle::Axis(i)) => ["x", "y", "z"][i],
             Some(Handle::Ring(i)) => ["rx", "ry", "rz"][i],
             Some(Handle::Plane(i)) => ["yz", "zx", "xy"][i],
+            Some(Handle::Center) => "center",
             None => "",
         }
         .into()
