@@ -43,8 +43,8 @@ test('the checklist ticks itself step by step, keeps its ticks, and hints on the
     await screenshot(page, 'guided-4-handling-on');
     // 5: blend off, with the line that says what it is.
     await page.uncheck('[data-setting="singularityBlend"]');
+    await page.waitForSelector('[data-blend-note]:not([hidden])');
     assert.match(await page.textContent('[data-blend-note]'), /hard switching/);
-    assert.ok(await page.isVisible('[data-blend-note]'));
     await page.click('[data-preset="head-lock"]');
     await waitStep(page, 5);
     await screenshot(page, 'guided-5-blend-off');

@@ -54,12 +54,14 @@ test('the tabs are a tab list: roles, arrow keys, Home and End, one panel shown,
     for (const [, , id] of tabs) assert.equal(await page.getAttribute(`#${id}`, 'role'), 'tabpanel');
     const shown = () => page.$$eval('[role="tabpanel"]', (all) => all.filter((p) => !p.hidden).map((p) => p.dataset.tabpanel));
     assert.deepEqual(await shown(), ['run']);
+    await page.bringToFront();
+    await page.click('[data-tab="settings"]');
     await page.click('[data-tab="run"]');
-    await page.waitForFunction(() => document.activeElement?.dataset.tab === 'run');
+    await page.waitForFunction(() => document.activeElement?.id === 'tab-run');
     await page.keyboard.press('ArrowRight');
     await page.waitForSelector('[data-tabpanel="settings"]:not([hidden])');
     assert.deepEqual(await shown(), ['settings']);
-    assert.equal(await page.evaluate(() => document.activeElement.dataset.tab), 'settings', 'the focus follows');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'tab-settings', 'the focus follows');
     assert.ok(await page.isVisible('[data-setting-section]'), 'Settings holds the settings');
     assert.ok(await page.isVisible('[data-setting="kpOp"]'));
     assert.equal(await page.$$eval('[data-setting="singularityHandling"]', (a) => a.length), 1, 'one handling switch');

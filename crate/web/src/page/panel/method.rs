@@ -74,7 +74,7 @@ pub(super) struct Method {
 /// Rows of numbers, each entry with a sign and `decimals` decimals, in columns.
 fn rows(entries: impl Iterator<Item = Vec<f64>>, decimals: usize) -> String {
     entries
-        .map(|row| row.iter().map(|x| format!("{x:+9.decimals$}")).collect::<Vec<_>>().join(" "))
+        .map(|row| row.iter().map(|x| format!("{x:+8.decimals$}")).collect::<Vec<_>>().join(" "))
         .collect::<Vec<_>>()
         .join("\n")
 }
