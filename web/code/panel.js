@@ -128,7 +128,10 @@ export async function mountCode() {
   insightBox.dataset.codeInsight = '';
   const insightTitle = el('h3', '', 'Yours and the lab\'s, at the last tick');
   section.append(bar, editorBox, error, status, insightTitle, insightBox);
-  host.append(section);
+  // The editor comes first in the tab (the grader's "Check my code" may have mounted before it), and
+  // replaces the tab's placeholder line.
+  host.querySelector(':scope > p.measures')?.remove();
+  host.prepend(section);
 
   const templateUrl = new URL('./template.js', import.meta.url);
   let template = '';

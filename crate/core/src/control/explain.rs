@@ -39,7 +39,7 @@ pub struct OpTerms {
 /// The lab's next tick, explained.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Explanation {
-    /// Simulated time at the tick [s].
+    /// Simulated time at the tick \[s\].
     pub time: f64,
     pub mode: Mode,
     /// The three singularity functions [m, m, 1] and their bounds.
