@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { labSuite, withLab, frames, screenshot, elementShot } from './harness.mjs';
+import { labSuite, withLab, frames, screenshot, elementShot, showTab } from './harness.mjs';
 
 const suite = labSuite();
 
@@ -15,7 +15,18 @@ const PLAIN = `export function opDynamics(gv, fPrime) {
 }
 `;
 
+/**
+ * Makes "Check my code" grade `text` (`null`: the lab's own solution, as on a page without an editor),
+ * once the editor has mounted (it sets `window.labCode` itself, after the first frame).
+ */
+async function useCode(page, text) {
+  await page.waitForSelector('[data-editor] .cm-content', { state: 'attached', timeout: 30_000 });
+  await page.evaluate((t) => { window.labCode = t == null ? undefined : { text: () => t }; }, text);
+}
+
 async function checkAndWait(page) {
+  await page.waitForSelector('[data-code-check]', { state: 'attached' });
+  await showTab(page, 'code');
   await page.click('[data-code-check]');
   const during = await page.evaluate(() => new Promise((resolve) => {
     const start = performance.now();
@@ -30,6 +41,7 @@ async function checkAndWait(page) {
 
 test('Check my code grades the lab\'s own solution in a Worker: all pass, the page keeps drawing', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await useCode(page, null);
     const framesDuring = await checkAndWait(page);
     console.log(`frames in 0.5 s while grading: ${framesDuring}`);
     assert.ok(framesDuring >= 3, `${framesDuring} frames in 0.5 s while grading (the Worker keeps the page live)`);
@@ -55,7 +67,7 @@ test('Check my code grades the lab\'s own solution in a Worker: all pass, the pa
 
 test('a student\'s code is graded, its report downloads with the card, a plot image per scenario and the code', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
-    await page.evaluate((text) => { window.labCode = { text: () => text }; }, PLAIN);
+    await useCode(page, PLAIN);
     await checkAndWait(page);
     const failed = await page.$$eval('[data-report-card] [data-passed="false"]', (els) => els.map((e) => e.dataset.scenario));
     assert.ok(failed.includes('wrist-lock') && failed.includes('head-lock'), `failed: ${failed}`);
@@ -89,8 +101,8 @@ test('code that never returns is cut off per scenario and reported, code that ca
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     await page.evaluate(() => {
       window.labGrade.setScenarioLimit(1500);
-      window.labCode = { text: () => 'export function getEscapeTorque() { for (;;) {} }' };
     });
+    await useCode(page, 'export function getEscapeTorque() { for (;;) {} }');
     const framesDuring = await checkAndWait(page);
     assert.ok(framesDuring >= 3, `${framesDuring} frames in 0.5 s while the worker loops`);
     const timedOut = await page.$$eval('[data-report-card] [data-scenario]', (els) => els.filter((e) => /timed out: the scenario did not finish within 1.5 s/.test(e.textContent)).length);
@@ -101,7 +113,7 @@ test('code that never returns is cut off per scenario and reported, code that ca
     assert.match(await page.textContent('.grade-status'), /never returned there/);
     assert.equal((await page.evaluate(() => window.lab.state())).studentCode?.active ?? false, false);
 
-    await page.evaluate(() => { window.labCode = { text: () => 'export function getEscapeTorque() { return [0,0,0,0,0,0]; }\nthrow new Error("oops");' }; });
+    await useCode(page, 'export function getEscapeTorque() { return [0,0,0,0,0,0]; }\nthrow new Error("oops");');
     await checkAndWait(page);
     const msg = await page.textContent('[data-scenario="head-lock"]');
     assert.match(msg, /could not be loaded: Error: oops/, msg);

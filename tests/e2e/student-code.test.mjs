@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { labSuite, withLab, screenshot, elementShot, root } from './harness.mjs';
+import { labSuite, withLab, screenshot, elementShot, root, showTab } from './harness.mjs';
 
 const suite = labSuite();
 
@@ -15,6 +15,8 @@ const referencePath = path.join(root, 'tests/api/students/reference.mjs');
 
 /** Waits until the editor has mounted (CodeMirror from web/pkg/editor.js). */
 async function editorReady(page) {
+  await page.waitForSelector('[data-editor] .cm-editor .cm-content', { state: 'attached', timeout: 30_000 });
+  await showTab(page, 'code');
   await page.waitForSelector('[data-editor] .cm-editor .cm-content', { timeout: 30_000 });
   await page.waitForFunction(() => typeof window.labCode?.text === 'function');
 }
@@ -304,6 +306,7 @@ test('screenshots at 1280×800 and 420 px with code running; frame time with a r
       assert.ok(!state.diverged, state.message);
       await screenshot(page, name);
       if (wide) {
+        await showTab(page, 'run');
         await page.evaluate(() => document.querySelector('[data-singularity]').scrollIntoView());
         await elementShot(page, 'section:has([data-singularity])', `${name}-locks`);
         assert.equal(await page.isVisible('[data-code-badge="locks"]'), true, 'the badge shows beside the lights');
@@ -311,4 +314,28 @@ test('screenshots at 1280×800 and 420 px with code running; frame time with a r
       assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
     });
   }
+});
+
+test('Run with fixed code after a stop restarts the scenario and clears the old error, banner and line mark', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await editorReady(page);
+    await setCode(page, 'export function getEscapeTorque(gv) {\n  throw new Error("not done yet");\n}\n');
+    await runCode(page);
+    // The check run reaches a lock and says so in red, with the line, although the code runs.
+    assert.equal(await page.isVisible('[data-code-error]'), true, 'a fault of the check run is shown as an error');
+    assert.match(await page.textContent('[data-code-error]'), /getEscapeTorque.*not done yet/);
+    await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
+    await page.waitForFunction(() => window.lab.state().diverged);
+    await page.waitForSelector('[data-banner]:not([hidden])');
+    await setCode(page, 'export function getEscapeTorque(gv) {\n  return gv.la.zeros(6);\n}\n');
+    await runCode(page);
+    const s = await page.evaluate(() => window.lab.state());
+    assert.equal(s.diverged, false, s.message);
+    assert.equal(s.preset, 'wrist-lock', 'the stopped scenario restarted');
+    assert.equal(s.studentCode.active, true);
+    await page.waitForSelector('[data-banner][hidden]', { state: 'attached' });
+    assert.equal(await page.isVisible('[data-code-error]'), false, `the old error is gone: ${await page.textContent('[data-code-error]')}`);
+    assert.equal(await page.$$eval('[data-editor] .cm-error-line', (els) => els.length), 0, 'no line is marked');
+    assert.deepEqual(errors, []);
+  });
 });

@@ -216,18 +216,35 @@ export async function mountCode() {
         return;
       }
       const code = await loadModule(text);
-      window.lab.setStudentCode(code);
+      const lab = window.lab;
+      const before = lab.state();
+      lab.setStudentCode(code);
       installed = text;
+      // A lab that the previous code stopped starts again with the new code (its scenario, else the
+      // home pose), so that the old fault does not stay on screen for the new code.
+      const restarted = before.diverged;
+      if (restarted) {
+        if (before.preset) lab.loadPreset(before.preset);
+        else lab.reset();
+      }
+      // The old code's fault may have been shown again while the check ran.
+      clearError();
+      shownFault = null;
       insight.setExports(Object.keys(code));
       const own = FUNCTIONS.filter((name) => !(name in code));
       const yours = FUNCTIONS.filter((name) => name in code);
       const notes = [`Running: ${yours.length ? yours.join(', ') : 'none of the three (all the lab\'s own)'}${own.length && yours.length ? `; the lab's own ${own.join(', ')}` : ''}.`,
         `(Checked on ${(result.ticks / snapshot.settings.servoRate).toFixed(1)} s of simulated time in ${took}.)`];
-      if (result.faults.length) {
-        const first = result.faults[0];
-        notes.push(`The check run stopped in ${first.phase}: ${first.message}`);
-      }
+      if (restarted) notes.push(before.preset ? `The stopped lab restarted ${before.preset}.` : 'The stopped lab went back to the home pose.');
       status.textContent = notes.join(' ');
+      if (result.faults.length) {
+        // A fault found by the check is shown as a load error is (red, with the line), although the code
+        // runs: the live lab will stop on it too once the arm gets there.
+        const first = result.faults[0];
+        const fault = faultOf(first.message, text);
+        const where = fault?.line && !fault.given ? ` (${fault.fn} is at line ${fault.line})` : '';
+        showError(`Your code runs, but the check run stopped in ${first.phase}: ${first.message}${where}`, fault?.line ?? null);
+      }
     } catch (e) {
       showError(`Not run: ${e instanceof Error ? e.message : String(e)}`, null);
     } finally {

@@ -4,7 +4,8 @@
 // delete (or rename) one and the lab goes back to its own version of that function, so you can write them
 // one at a time. As it stands, the file runs but does nothing useful: the arm is treated as if it never
 // lost a direction, and in a singular scenario (try "wrist lock" or "head lock") the torque goes over the
-// limits. Your job is to make the status strip say the basic test passes.
+// limits. Your job: in every scenario the status strip stays "within the limits" (peak |τ|/limit at most
+// 1 with the torque limit off, the basic test) and the arm reaches its goal; "Check my code" tries them all.
 //
 // Every function receives `gv`, a fresh read-only snapshot of the lab at this servo tick, named like the
 // course's globals. Matrices are arrays of rows (gv.J[i][j]), vectors plain arrays, units SI:

@@ -8,17 +8,17 @@ import { Lab, gradeAssignment, gradingCriteria, gradingScenarioNames } from '../
 
 /** A scenario that has not answered after this long is cut off (code that never returns) [ms]; tests
  *  may shorten it with `window.labGrade.setScenarioLimit(ms)`. */
-let SCENARIO_LIMIT_MS = 20000;
+let SCENARIO_LIMIT_MS = 5000;
 /** Loading the code in the worker (its top level) may take this long [ms]. */
 const LOAD_LIMIT_MS = 5000;
 const SEED = 1;
 const RANDOM = 2;
 
-const state = { report: null, codeText: null, studentCode: null, timedOut: new Set(), ms: null };
+const state = { report: null, codeText: null, studentCode: null, timedOut: new Set(), ms: null, cancelled: false };
 window.labGrade = {
   report: () => state.report,
   lastRunMs: () => state.ms,
-  setScenarioLimit: (ms) => { SCENARIO_LIMIT_MS = Math.max(100, Number(ms) || 20000); },
+  setScenarioLimit: (ms) => { SCENARIO_LIMIT_MS = Math.max(100, Number(ms) || 5000); },
 };
 
 function element(tag, attributes = {}, ...children) {
@@ -34,7 +34,7 @@ function element(tag, attributes = {}, ...children) {
 const mm = (m) => (m == null ? '–' : `${(m * 1e3).toFixed(1)} mm`);
 const deg = (rad) => (rad == null ? '–' : `${(rad * 180 / Math.PI).toFixed(1)}°`);
 const seconds = (s) => (s == null ? '–' : `${s.toFixed(2)} s`);
-const ratio = (r) => (r == null ? '–' : r.toFixed(2));
+const ratio = (r) => (r == null ? '–' : r.toFixed(r >= 100 ? 0 : r >= 10 ? 1 : 2));
 
 function failing(name, message) {
   return {
@@ -110,12 +110,21 @@ async function check(ui) {
   const started = performance.now();
   const grader = new Grader(text);
   const scenarios = [];
+  state.cancelled = false;
+  ui.cancel.hidden = false;
   const loadFailure = await grader.start();
   for (const name of names) {
+    if (state.cancelled) {
+      scenarios.push(failing(name, 'not checked: the check was cancelled'));
+      continue;
+    }
     scenarios.push(loadFailure ? failing(name, loadFailure) : await grader.grade(name));
     ui.progress.value = scenarios.length;
-    ui.status.textContent = `Checked ${scenarios.length} of ${names.length} scenarios…`;
+    const loops = state.timedOut.size;
+    ui.status.textContent = `Checked ${scenarios.length} of ${names.length} scenarios…` +
+      (loops ? ` ${loops} timed out after ${SCENARIO_LIMIT_MS / 1000} s each (an endless loop in your code?); Cancel stops the check.` : '');
   }
+  ui.cancel.hidden = true;
   grader.stop();
   state.ms = performance.now() - started;
   const passed = scenarios.filter((s) => s.passed).length;
@@ -184,6 +193,10 @@ async function watch(scenario, ui) {
     lab.reset(scenario.q0);
     lab.setMode('goto');
     lab.setGoal({ position: scenario.goal.position, orientation: scenario.goal.orientation });
+    // On a narrow screen the view is above the panel: bring it back into sight to watch the run.
+    const view = document.getElementById('view');
+    const box = view?.getBoundingClientRect();
+    if (box && (box.bottom < 0 || box.top > window.innerHeight)) view.scrollIntoView({ block: 'start' });
   } catch (error) {
     ui.status.textContent = `Could not load ${scenario.name}: ${error?.message ?? error}`;
   }
@@ -304,14 +317,16 @@ function mount() {
   const notes = element('textarea', { 'data-report-notes': '', rows: '3', 'aria-label': 'Notes for the report', placeholder: 'Notes for your report (what you tried, what you saw)' });
   const downloadButton = element('button', { type: 'button', 'data-report-download': '', text: 'Download report', disabled: '' });
   const csvButton = element('button', { type: 'button', 'data-run-csv': '', text: 'CSV of this run' });
+  const cancelButton = element('button', { type: 'button', 'data-code-check-cancel': '', text: 'Cancel', hidden: '' });
   const criteriaList = element('details', {}, element('summary', { text: 'Pass criteria' }),
     element('table', { class: 'grade-criteria' }, ...criteria.rows.map((r) =>
       element('tr', {}, element('td', { text: r.criterion }), element('td', { text: r.value }), element('td', { text: r.meaning })))));
   const section = element('section', { class: 'panel-section grade-section', 'data-grade-section': '', 'aria-label': 'Check my code' },
     element('h2', { text: 'Check my code' }),
     element('p', { class: 'grade-hint', text: `Runs your functions on ${gradingScenarioNames({ seed: SEED, random: RANDOM }).length} scenarios (the singular and approach presets and random starts in every lock set) in the background.` }),
-    element('div', { class: 'grade-buttons' }, button, downloadButton, csvButton), progress, status, card, criteriaList, notes);
-  const ui = { button, progress, status, card, download: downloadButton };
+    element('div', { class: 'grade-buttons' }, button, cancelButton, downloadButton, csvButton), progress, status, card, criteriaList, notes);
+  const ui = { button, progress, status, card, download: downloadButton, cancel: cancelButton };
+  cancelButton.addEventListener('click', () => { state.cancelled = true; });
   button.addEventListener('click', () => check(ui));
   downloadButton.addEventListener('click', () => download('puma-lab-report.html', 'text/html', reportHtml(notes.value)));
   csvButton.addEventListener('click', () => download('puma-lab-run.csv', 'text/csv', runCsv()));

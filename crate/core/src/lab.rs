@@ -427,13 +427,14 @@ impl Lab {
 
     /// How much of each lock's treatment OpDynamics applies at the current state, in \[0, 1\]: with blending
     /// the C¹ weight (1 inside the bound, 0 from 1.5× the bound, so the law starts acting before the light
-    /// comes on); with the handout's switching 1 while the flag is set; 0 with handling off and in the
-    /// modes that do not go through OpDynamics (the joint modes, float, nhold, ngoto).
+    /// comes on); with the handout's switching, and always with a custom handler (student code switches at
+    /// the flags), 1 while the flag is set; 0 with handling off and in the modes that do not go through
+    /// OpDynamics (the joint modes, float, nhold, ngoto).
     pub fn singularity_weights(&self) -> Weights {
         let settings = &self.settings;
         if !settings.singularity_handling || !self.mode.uses_op_dynamics() {
             Weights::default()
-        } else if settings.singularity_blend {
+        } else if settings.singularity_blend && self.handler.is_none() {
             Weights::new(
                 &SingularityFunctions::new(&self.state.q),
                 &settings.singularity_bound,

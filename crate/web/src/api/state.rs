@@ -10,7 +10,6 @@ use super::student::{Calls, Insight, student_handler};
 use js_sys::{Array, Object};
 use nalgebra::UnitQuaternion;
 use puma_core::control::Pose;
-use puma_core::control::detection::Weights;
 use puma_core::lab::Lab;
 use puma_core::math::{Joints, Vec3};
 use puma_core::model::kinematics::Kinematics;
@@ -98,13 +97,9 @@ pub fn state_object(lab: &Lab) -> Object {
             force: push.force(&kin, &s.dq, lab.settings().push_stiffness),
         }
     });
-    let (locks, mut w) = (s.singularities, s.singularity_weights);
+    // With student code these are the switching law's (`Lab::singularity_weights`).
+    let (locks, w) = (s.singularities, s.singularity_weights);
     let student = student_handler(lab);
-    if student.is_some() && w != Weights::default() {
-        // Student code switches at the flags (the handout's law), whatever `singularityBlend` says.
-        let on = |flag: bool| if flag { 1.0 } else { 0.0 };
-        w = Weights { head: on(locks.head), elbow: on(locks.elbow), wrist: on(locks.wrist) };
-    }
     to_js(&StateView {
         time: s.time,
         mode: s.mode.name(),

@@ -23,12 +23,17 @@ impl Banner {
         append(&banner, &element(d, "strong", "", "The lab stopped"));
         let text = element(d, "p", "banner-text", "");
         append(&banner, &text);
-        let reset = element(d, "button", "", "Reset");
+        let reset = element(d, "button", "", "Restart");
         reset.set_attribute("type", "button").ok();
         reset.set_attribute("data-action", "banner-reset").ok();
-        reset.set_attribute("title", "Back to the home pose (R)").ok();
+        reset
+            .set_attribute(
+                "title",
+                "Restart the loaded scenario, or go back to the home pose when none is loaded (R)",
+            )
+            .ok();
         append(&banner, &reset);
-        events.listen(&reset, "click", |_| Some(Intent::Reset));
+        events.listen(&reset, "click", |_| Some(Intent::Restart));
         stage.append_child(&banner).ok();
         Some(Self { banner, text, shown: None })
     }
