@@ -6,11 +6,12 @@ mod common;
 
 use common::dual_test;
 use nalgebra::Vector6;
-use puma_core::control::detection::Locks;
+use puma_core::control::detection::{Locks, Weights};
 use puma_core::control::get_nonsingular_selection::Selection;
 use puma_core::control::handler::{
     CustomHandler, HandlerError, LabSolution, SingularityHandler, TickContext, TickInput,
 };
+use puma_core::lab::LabState;
 use puma_core::{Joints, Lab, Settings};
 
 /// The lab's own solution behind the custom hook, counting ticks; fails at `fail_at` if set.
@@ -63,7 +64,10 @@ fn a_delegating_handler_reproduces_the_lab_bit_for_bit() {
         custom.set_handler(Some(Box::new(Delegate::default())));
         assert_eq!(own.step(1500).unwrap(), 1500);
         assert_eq!(custom.step(1500).unwrap(), 1500);
-        assert_eq!(own.state(), custom.state(), "{preset}");
+        // Everything but the reported blend weights, which are the switching law's with a custom handler
+        // (student code switches at the flags; this one happens to blend).
+        let without_weights = |lab: &Lab| LabState { singularity_weights: Weights::default(), ..lab.state() };
+        assert_eq!(without_weights(&own), without_weights(&custom), "{preset}");
         assert_eq!(custom.ticks(), 1500);
     }
 }
