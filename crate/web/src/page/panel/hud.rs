@@ -144,7 +144,7 @@ fn verdict(lab: &Lab, laws: LawsRun, arm: Option<&str>) -> Verdict {
         (true, false, true) => " · over the limit",
         (true, true, false) => " · clamped by the torque limit",
         (true, true, true) => " · clamped",
-        (false, false, false) => " · within the limits so far",
+        (false, false, false) if lab.preset().is_some() => " · within the limits so far",
         _ => "",
     };
     Verdict {
