@@ -69,6 +69,7 @@ async function boot() {
   const { default: init, Lab, start } = await import('./pkg/puma_lab.js');
   stage = 'loading the simulation module';
   await init();
+  performance.mark('puma:module');
   const lab = new Lab();
   window.lab = lab;
   let view;
@@ -82,6 +83,7 @@ async function boot() {
     document.body.dataset.ready = '1';
     return;
   }
+  performance.mark('puma:gpu');
   stage = 'drawing the first frame';
   /** Canvas-relative CSS pixels → client pixels. */
   const toClient = ([x, y]) => {
@@ -141,6 +143,8 @@ async function boot() {
     if (frameTimes.length > 240) frameTimes.shift();
     if (first && drew) {
       first = false;
+      // Navigation start (performance.timeOrigin) to the end of the first frame whose render was submitted.
+      performance.mark('puma:first-frame');
       ready();
     }
     requestAnimationFrame(frame);

@@ -1,28 +1,109 @@
-// Main-thread time per frame (simulation + scene + render submission) in headless Chromium with the arm
-// moving, from window.labView.frameStats(), for `cargo xtask bench`. Prints JSON on the last line.
+// The frame budget in headless Chromium, for `cargo xtask bench`: each figure beside its target.
+//
+// - Frame time: main-thread time of the page's frame callback (`view.frame`: input, ticks, panel, plots,
+//   scene, render submission), from window.labView.frameStats(), with the arm moving and the panel and
+//   plots on; where it goes from window.labView.view.frameBreakdown().
+// - First frame: from navigation start (performance.timeOrigin) to the end of the first frame callback
+//   whose render was submitted (the page's 'puma:first-frame' mark), with the marks on the way: the
+//   document, the wasm module (fetched, compiled, instantiated), the GPU (adapter, device, pipelines).
+// - The browser's own main-thread work per frame, outside the callback (style, layout, paint, and the
+//   compositor's commit, which on a software compositor reads the WebGL canvas back and waits for the GPU
+//   process to finish drawing it), from a short Chromium trace: shown for what it is, without a target.
+//
+// Each of `RUNS` runs opens the page in a fresh tab (the first in a fresh browser: a cold cache); the
+// figures are the runs' medians, with the range. Prints JSON on the last line.
 import { startServer, launch, openLab } from '../e2e/harness.mjs';
+
+const RUNS = Number(process.env.PUMA_LAB_FRAME_RUNS || 3);
+/** Seconds of frames per run, the arm kept moving. */
+const SECONDS = 6;
+const TARGET = { medianMs: 2, p95Ms: 4, firstFrameMs: 1000 };
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const range = (xs) => `${Math.min(...xs).toFixed(2)} – ${Math.max(...xs).toFixed(2)}`;
+const verdict = (x, target) => (x <= target ? 'within' : 'OVER');
+
+/** The page's boot marks [ms since navigation start]. */
+async function bootMarks(page) {
+  return page.evaluate(() => {
+    const nav = performance.getEntriesByType('navigation')[0];
+    const mark = (name) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
+    return {
+      documentMs: nav ? nav.responseEnd : NaN,
+      domContentLoadedMs: nav ? nav.domContentLoadedEventEnd : NaN,
+      moduleMs: mark('puma:module'),
+      gpuMs: mark('puma:gpu'),
+      firstFrameMs: mark('puma:first-frame'),
+    };
+  });
+}
+
+/** Keeps the arm moving: a singular preset, reloaded every 1.5 s. */
+const keepMoving = (page) => page.evaluate(() => {
+  window.lab.loadPreset('ready-all-three');
+  setInterval(() => window.lab.loadPreset('ready-all-three'), 1500);
+});
+
+/** The browser's main-thread work per frame over `ms` of a trace, outside the page's frame callback. */
+async function browserWork(page, ms) {
+  const cdp = await page.context().newCDPSession(page);
+  const events = [];
+  cdp.on('Tracing.dataCollected', (e) => events.push(...e.value));
+  const complete = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+  await cdp.send('Tracing.start', { categories: 'devtools.timeline,disabled-by-default-devtools.timeline', transferMode: 'ReportEvents' });
+  await page.waitForTimeout(ms);
+  await cdp.send('Tracing.end');
+  await complete;
+  await cdp.detach();
+  const thread = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  const main = events.filter((e) => thread && e.pid === thread.pid && e.tid === thread.tid && e.ph === 'X' && e.dur);
+  const frames = main.filter((e) => e.name === 'FireAnimationFrame').length || 1;
+  const per = (name) => main.filter((e) => e.name === name).reduce((sum, e) => sum + e.dur / 1000, 0) / frames;
+  return {
+    frames,
+    callbackMs: per('FireAnimationFrame'),
+    styleLayoutMs: per('LocalFrameView::RunStyleAndLayoutLifecyclePhases'),
+    paintMs: per('LocalFrameView::RunPaintLifecyclePhase') + per('LocalFrameView::RunPrePaintLifecyclePhase'),
+    commitMs: per('Commit'),
+    canvasReadbackMs: per('GLES2::ReadPixels'),
+  };
+}
 
 const server = await startServer();
 const browser = await launch();
+const runs = [];
+let work;
 try {
-  const { page } = await openLab(browser, server.url);
-  // Keep the arm moving: a singular preset, reloaded every 1.5 s, for 6 s of frames.
-  await page.evaluate(() => {
-    window.lab.loadPreset('ready-all-three');
-    setInterval(() => window.lab.loadPreset('ready-all-three'), 1500);
-  });
-  await page.waitForTimeout(6000);
-  const stats = await page.evaluate(() => window.labView.frameStats());
-  const phases = await page.evaluate(() => window.labView.view.frameBreakdown());
-  const fps = await page.evaluate(() => new Promise((done) => {
-    let n = 0;
-    const t0 = performance.now();
-    const tick = () => (++n < 30 ? requestAnimationFrame(tick) : done((n * 1000) / (performance.now() - t0)));
-    requestAnimationFrame(tick);
-  }));
-  console.log(`frame (headless Chromium, WebGL2/SwiftShader, arm moving): median ${stats.medianMs.toFixed(2)} ms, p95 ${stats.p95Ms.toFixed(2)} ms of main-thread time over ${stats.frames} frames; ${fps.toFixed(1)} frames/s delivered`);
-  console.log(`  where it goes (median / p95 ms): ${Object.entries(phases).map(([k, v]) => `${k} ${v.medianMs.toFixed(2)} / ${v.p95Ms.toFixed(2)}`).join(', ')}`);
-  console.log(JSON.stringify({ ...stats, fps, phases }));
+  for (let run = 0; run < RUNS; run++) {
+    const { page } = await openLab(browser, server.url);
+    const boot = await bootMarks(page);
+    await keepMoving(page);
+    await page.waitForTimeout(SECONDS * 1000);
+    const stats = await page.evaluate(() => window.labView.frameStats());
+    const phases = await page.evaluate(() => window.labView.view.frameBreakdown());
+    const fps = await page.evaluate(() => new Promise((done) => {
+      let n = 0;
+      const t0 = performance.now();
+      const tick = () => (++n < 30 ? requestAnimationFrame(tick) : done((n * 1000) / (performance.now() - t0)));
+      requestAnimationFrame(tick);
+    }));
+    const backend = await page.evaluate(() => `${window.labView.backend} (${window.labView.view.adapter})`);
+    if (run === RUNS - 1) work = await browserWork(page, 3000);
+    runs.push({ ...stats, fps, phases, boot, backend });
+    await page.close();
+  }
+  const pick = (f) => runs.map(f);
+  const med = { medianMs: median(pick((r) => r.medianMs)), p95Ms: median(pick((r) => r.p95Ms)) };
+  const first = pick((r) => r.boot.firstFrameMs);
+  console.log(`frame budget, headless Chromium, ${runs[0].backend}, arm moving, panel and plots on; ${RUNS} runs of ${SECONDS} s, medians (range):`);
+  console.log(`  main-thread time per frame: median ${med.medianMs.toFixed(2)} ms (${range(pick((r) => r.medianMs))}; target ≤ ${TARGET.medianMs} ms: ${verdict(med.medianMs, TARGET.medianMs)}), p95 ${med.p95Ms.toFixed(2)} ms (${range(pick((r) => r.p95Ms))}; target ≤ ${TARGET.p95Ms} ms: ${verdict(med.p95Ms, TARGET.p95Ms)}); ${median(pick((r) => r.fps)).toFixed(1)} frames/s delivered`);
+  const names = Object.keys(runs[0].phases);
+  console.log(`  where it goes (median / p95 ms): ${names.map((k) => `${k} ${median(pick((r) => r.phases[k].medianMs)).toFixed(2)} / ${median(pick((r) => r.phases[k].p95Ms)).toFixed(2)}`).join(', ')}`);
+  console.log(`  first frame after navigation: ${median(first).toFixed(0)} ms (${range(first).replace(/\.\d\d/g, '')}; the first run's cache cold; target ≤ ${TARGET.firstFrameMs} ms: ${verdict(median(first), TARGET.firstFrameMs)}); on the way (median ms): document ${median(pick((r) => r.boot.documentMs)).toFixed(0)}, wasm module ready ${median(pick((r) => r.boot.moduleMs)).toFixed(0)}, GPU and pipelines ready ${median(pick((r) => r.boot.gpuMs)).toFixed(0)}, first frame ${median(first).toFixed(0)}`);
+  if (work) {
+    console.log(`  the browser's main-thread work per frame outside the callback (trace of the last run, no target): style and layout ${work.styleLayoutMs.toFixed(2)} ms, paint ${work.paintMs.toFixed(2)} ms, compositor commit ${work.commitMs.toFixed(2)} ms (of it reading the WebGL canvas back: ${work.canvasReadbackMs.toFixed(2)} ms); the callback itself ${work.callbackMs.toFixed(2)} ms under tracing`);
+  }
+  console.log(JSON.stringify({ ...med, target: TARGET, firstFrameMs: median(first), runs, browserWork: work }));
 } finally {
   await browser.close();
   server.stop();

@@ -86,7 +86,8 @@ pub fn command() -> Result<(), String> {
     }
 
     println!(
-        "\nxtask: frame budget in headless Chromium (tests/bench/frames.mjs; budget: median ≤ 2 ms, p95 ≤ 4 ms)"
+        "\nxtask: frame budget in headless Chromium (tests/bench/frames.mjs; targets: median ≤ 2 ms, p95 ≤ 4 ms, \
+         first frame ≤ 1 s)"
     );
     setup::chromium()?;
     run(Command::new("node")

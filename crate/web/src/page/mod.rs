@@ -299,12 +299,17 @@ impl View {
         self.follow();
         self.apply_inputs();
         self.apply_panel();
+        let t_input = now();
         self.session.advance(elapsed);
         let t_sim = now();
         if let Some(panel) = self.panel.as_mut() {
             panel.update(&self.session);
         }
         let t_panel = now();
+        if let Some(panel) = self.panel.as_mut() {
+            panel.draw_plots(&self.session);
+        }
+        let t_plots = now();
         self.q = self.session.lab().sim_state().q;
         let kin = Kinematics::new(&self.q);
         self.follow();
@@ -326,7 +331,7 @@ impl View {
         let t_scene = now();
         let drew = self.draw();
         let t_end = now();
-        self.phases.push([t_sim - t_start, t_panel - t_sim, t_scene - t_panel, t_end - t_scene]);
+        self.phases.push([t_start, t_input, t_sim, t_panel, t_plots, t_scene, t_end]);
         drew
     }
 }

@@ -134,6 +134,8 @@ pub struct Panel {
     /// the next frame writes (0 to `READOUT_EVERY` − 1).
     pending_peak: Joints,
     frames_since_readout: u32,
+    /// Whether this frame's `draw_plots` redraws the plots (set by `update` in their turn).
+    plots_due: bool,
     /// Readout refreshes since the panel was built (the Method tab's terms are written every
     /// `METHOD_EVERY` of them).
     method_frames: u32,
@@ -279,6 +281,7 @@ impl Panel {
             banner,
             pending_peak: Joints::zeros(),
             frames_since_readout: 0,
+            plots_due: false,
             method_frames: 0,
         })
     }
@@ -403,8 +406,8 @@ impl Panel {
     }
 
     /// Shows the session's state: every frame the mode buttons, the lock lights and the run controls (each
-    /// only when it changed); every `READOUT_EVERY` frames the readouts, the torque bars, the plots and the
-    /// A/B line, one of them per frame. The bars show each joint's peak demand over the frames since they
+    /// only when it changed); every `READOUT_EVERY` frames the readouts, the torque bars, the plots (drawn
+    /// by `draw_plots` right after) and the A/B line, one of them per frame. The bars show each joint's peak demand over the frames since they
     /// were last written, red when it exceeds the limit with the limit switch off (the handout's basic
     /// test failing, visibly).
     pub fn update(&mut self, session: &Session) {
@@ -439,11 +442,7 @@ impl Panel {
                     hud.show(session);
                 }
             }
-            2 => {
-                if let Some(plots) = self.plots.as_mut() {
-                    plots.draw(session.history());
-                }
-            }
+            2 => self.plots_due = true,
             _ => {
                 self.scenarios.show_comparison(lab, session.comparison());
                 // The Method tab's terms, a few times a second while it shows.
@@ -454,6 +453,15 @@ impl Panel {
             }
         }
         self.frames_since_readout = (self.frames_since_readout + 1) % READOUT_EVERY;
+    }
+
+    /// Redraws the plots from the session's history when `update` made this frame theirs.
+    pub fn draw_plots(&mut self, session: &Session) {
+        if std::mem::take(&mut self.plots_due)
+            && let Some(plots) = self.plots.as_mut()
+        {
+            plots.draw(session.history());
+        }
     }
 
     /// Shows what a shared link held that could not be used (as text, never as HTML), or hides the notice

@@ -2,24 +2,28 @@
 
 use std::collections::VecDeque;
 
-/// The frame's phases, as `frameBreakdown` names them.
-pub(super) const PHASES: [&str; 4] = ["sim", "panel", "scene", "render"];
+/// The frame's phases, in the order they run, as `frameBreakdown` names them: `input` (the link, pointer
+/// input and the panel's intents), `sim` (the servo ticks), `panel` (its DOM writes, the status strip
+/// included), `plots` (the plots' 2D canvas), `scene` (the draw list), `render` (wgpu's prepare, encode,
+/// submit and present).
+pub(super) const PHASES: [&str; 6] = ["input", "sim", "panel", "plots", "scene", "render"];
 /// Frames the breakdown covers (as `frameStats`).
 const PHASE_FRAMES: usize = 240;
 
 /// Main-thread time of each phase over the last `PHASE_FRAMES` frames [ms].
 #[derive(Debug, Default)]
 pub(super) struct Phases {
-    frames: VecDeque<[f64; 4]>,
+    frames: VecDeque<[f64; PHASES.len()]>,
 }
 
 impl Phases {
-    /// Records one frame's phase times [ms].
-    pub(super) fn push(&mut self, times: [f64; 4]) {
+    /// Records one frame's phase times [ms], from the times `marks` [ms] taken at the frame's start and
+    /// at the end of each phase.
+    pub(super) fn push(&mut self, marks: [f64; PHASES.len() + 1]) {
         if self.frames.len() == PHASE_FRAMES {
             self.frames.pop_front();
         }
-        self.frames.push_back(times);
+        self.frames.push_back(core::array::from_fn(|k| marks[k + 1] - marks[k]));
     }
 
     /// Phase `k`'s median and 95th percentile [ms].

@@ -105,9 +105,8 @@ impl View {
         self.camera.distance
     }
 
-    /// Where the frame's main-thread time goes, over the last frames: `{ sim, panel, scene, render }`, each
-    /// `{ medianMs, p95Ms }` (sim: input, commands and the ticks; panel: its DOM and the plots; scene: the
-    /// draw list; render: wgpu's prepare, encode, submit and present). For `cargo xtask bench`.
+    /// Where the frame's main-thread time goes, over the last frames: `{ input, sim, panel, plots, scene,
+    /// render }` (`phases::PHASES`), each `{ medianMs, p95Ms }`. For `cargo xtask bench`.
     #[wasm_bindgen(js_name = frameBreakdown)]
     pub fn frame_breakdown(&self) -> Object {
         let out = Object::new();

@@ -29,12 +29,15 @@ impl Gpu {
     pub async fn new(canvas: HtmlCanvasElement) -> Result<Self, JsValue> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL;
+        // WebGL2: no fence per submission (a fence, its polling and its deletion were a tenth of a frame's
+        // main-thread time). Nothing here waits for GPU work: buffer writes are ordered by the GL itself.
+        desc.backend_options.gl.fence_behavior = wgpu::GlFenceBehavior::AutoFinish;
         let (width, height) = (canvas.width().max(1), canvas.height().max(1));
         // With navigator.gpu present but no adapter, the detection drops WebGPU so that GL is tried.
         let instance = wgpu::util::new_instance_with_webgpu_detection(desc).await;
         // The surface must exist before a GL adapter is requested.
         let surface = instance
-            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
+            .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
             .map_err(|e| JsValue::from_str(&format!("cannot create a surface on the canvas: {e}")))?;
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
@@ -47,7 +50,10 @@ impl Gpu {
             .map_err(|e| JsValue::from_str(&format!("no WebGPU or WebGL2 adapter: {e}")))?;
         let backend = match adapter.get_info().backend {
             wgpu::Backend::BrowserWebGpu => "webgpu",
-            _ => "webgl2",
+            _ => {
+                skip_explicit_flushes(&canvas);
+                "webgl2"
+            }
         };
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
@@ -114,4 +120,17 @@ impl Gpu {
         self.surface.configure(&self.device, &self.config);
         true
     }
+}
+
+/// Makes `flush()` on the canvas's WebGL2 context do nothing. wgpu's GL backend flushes after each
+/// submission (twice a frame: the scene, then the surface's transition at present) so that fences signal
+/// on native headless contexts; in a browser the page's GL commands are flushed at the end of the frame's
+/// task anyway, before the canvas is composited, and there are no fences here (`AutoFinish`). Each
+/// explicit flush is a round of inter-process messages to the GPU process, and was the largest single
+/// cost of a frame's main-thread time on a software rasteriser.
+fn skip_explicit_flushes(canvas: &HtmlCanvasElement) {
+    let Ok(Some(context)) = canvas.get_context("webgl2") else { return };
+    let noop = wasm_bindgen::closure::Closure::<dyn Fn()>::new(|| {}).into_js_value();
+    // A context without the property (a stand-in) keeps its own flush.
+    let _ = js_sys::Reflect::set(&context, &"flush".into(), &noop);
 }
