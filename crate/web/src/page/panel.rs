@@ -30,6 +30,7 @@ mod run;
 mod scenarios;
 mod settings_form;
 mod tabs;
+mod written;
 
 /// What a panel control (or key) asked for, as the DOM event gave it.
 #[derive(Clone, Debug)]
@@ -438,7 +439,7 @@ impl Panel {
             1 => {
                 let peak = std::mem::replace(&mut self.pending_peak, Joints::zeros());
                 self.readouts.show_bars(lab, &peak);
-                if let Some(hud) = &self.hud {
+                if let Some(hud) = self.hud.as_mut() {
                     hud.show(session);
                 }
             }

@@ -2,6 +2,7 @@
 //! (the red A/B arm too, while it runs), so that the verdict stays in sight while the panel is scrolled to
 //! the settings.
 
+use super::written::{Attribute, Text};
 use super::{append, element, flag};
 use puma_core::lab::Lab;
 use puma_core::session::{LawsRun, Session};
@@ -10,12 +11,15 @@ use web_sys::{Document, Element};
 /// The strip's line (mode, time, scenario), its lock chips and its torque verdict: one line per arm, each
 /// coloured by its own verdict (the red arm's only while A/B runs).
 pub(super) struct Hud {
-    line: Element,
-    chips: Vec<Element>,
-    torque: Element,
-    arms: [Element; 2],
+    line: Text,
+    /// Each chip's `data-active`.
+    chips: Vec<Attribute>,
+    /// The verdict block's `data-over`.
+    torque: Attribute,
+    /// Each arm's line and its `data-over`.
+    arms: [(Text, Attribute); 2],
     /// Between the two arms' lines: a line break while A/B runs, empty otherwise.
-    between: Element,
+    between: Text,
 }
 
 impl Hud {
@@ -51,26 +55,32 @@ impl Hud {
         append(&torque, &arms[1]);
         append(&hud, &torque);
         stage.append_child(&hud).ok();
-        Some(Self { line, chips, torque, arms, between })
+        Some(Self {
+            line: Text::new(line),
+            chips: chips.into_iter().map(|chip| Attribute::new(chip, "data-active")).collect(),
+            torque: Attribute::new(torque, "data-over"),
+            arms: arms.map(|arm| (Text::new(arm.clone()), Attribute::new(arm, "data-over"))),
+            between: Text::new(between),
+        })
     }
 
     /// Writes the status strip: the scenario loaded, the verdict for the solid arm (named by the law(s) its
     /// peak since the reset came from) and, while A/B runs, for the red arm, each line coloured by its own
     /// verdict (`data-over`; the block's `data-over` says whether either fails).
-    pub(super) fn show(&self, session: &Session) {
+    pub(super) fn show(&mut self, session: &Session) {
         let Self { line, chips, torque, arms, between } = self;
         let lab = session.lab();
         let s = lab.state();
-        line.set_text_content(Some(&format!(
+        line.set(&format!(
             "{} · t {:.2} s{}{}",
             s.mode.name(),
             s.time,
             lab.preset().map(|p| format!(" · scenario {p}")).unwrap_or_default(),
             if session.paused() { " · paused" } else { "" }
-        )));
+        ));
         let locks = [s.singularities.head, s.singularities.elbow, s.singularities.wrist];
-        for (chip, on) in chips.iter().zip(locks) {
-            chip.set_attribute("data-active", flag(on)).ok();
+        for (chip, on) in chips.iter_mut().zip(locks) {
+            chip.set(flag(on));
         }
         let laws = session.laws_run();
         let verdicts = match session.comparison() {
@@ -82,14 +92,14 @@ impl Hud {
             }
         };
         let mut failing = false;
-        for (arm, v) in arms.iter().zip(&verdicts) {
+        for ((arm, arm_over), v) in arms.iter_mut().zip(&verdicts) {
             let (text, over) = v.as_ref().map_or(("", false), |v| (v.text.as_str(), v.failing));
-            arm.set_text_content(Some(text));
-            arm.set_attribute("data-over", flag(over)).ok();
+            arm.set(text);
+            arm_over.set(flag(over));
             failing |= over;
         }
-        between.set_text_content(Some(if verdicts[1].is_some() { "\n" } else { "" }));
-        torque.set_attribute("data-over", flag(failing)).ok();
+        between.set(if verdicts[1].is_some() { "\n" } else { "" });
+        torque.set(flag(failing));
     }
 }
 

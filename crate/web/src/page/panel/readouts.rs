@@ -1,6 +1,7 @@
 //! The State section: a line of time, real-time factor and pose, then one row per joint with q, q̇ and the
 //! torque bar (each joint's peak demand against its limit, red when over it with the limit switch off).
 
+use super::written::{Attribute, Style, Text};
 use super::{append, element, flag, section};
 use puma_core::lab::Lab;
 use puma_core::math::Joints;
@@ -12,15 +13,16 @@ const RED_HOLD_REFRESHES: u32 = 8;
 
 /// The state line, each joint's q and q̇ cells and its torque bar with its value.
 pub(super) struct Readouts {
-    line: Element,
-    joints: Vec<(Element, Element)>,
-    bars: Vec<(HtmlElement, Element)>,
+    line: Text,
+    joints: Vec<(Text, Text)>,
+    /// Each bar's length (a transform), its `data-over` flag and its value.
+    bars: Vec<(Style, Attribute, Text)>,
     /// Readout refreshes each bar stays red after its joint's demand exceeded the limit (a peak hold, so
     /// that a one-tick spike is seen).
     red_hold: [u32; 6],
     /// The line under the bars naming each joint over its limit and by how much, and what each red bar's
     /// joint last asked for (|τ|/limit and |τ| [N·m]).
-    over: Element,
+    over: Text,
     over_peak: [(f64, f64); 6],
 }
 
@@ -52,22 +54,27 @@ impl Readouts {
             let value = element(d, "span", "bar-value num", "");
             append(&row, &value);
             append(&state, &row);
-            bars.push((bar, value));
-            joints.push((q, dq));
+            bars.push((
+                Style::new(bar.clone(), "transform"),
+                Attribute::new(bar.into(), "data-over"),
+                Text::new(value),
+            ));
+            joints.push((Text::new(q), Text::new(dq)));
         }
         let over = element(d, "div", "over", "");
         over.set_attribute("data-torque-over", "").ok();
         over.set_attribute("role", "status").ok();
         append(&state, &over);
+        let (line, over) = (Text::new(line), Text::new(over));
         Self { line, joints, bars, red_hold: [0; 6], over, over_peak: [(0.0, 0.0); 6] }
     }
 
     /// Writes the state line and each joint's q and q̇.
-    pub(super) fn show(&self, lab: &Lab, real_time_factor: f64, paused: bool) {
+    pub(super) fn show(&mut self, lab: &Lab, real_time_factor: f64, paused: bool) {
         let s = lab.state();
         let p = s.pose.position;
         let o = s.pose.orientation;
-        self.line.set_text_content(Some(&format!(
+        self.line.set(&format!(
             "t {:.3} s   ×{:.2} real time{}\nwrist [m]  ({:+.4}, {:+.4}, {:+.4})\nR06 [w x y z] ({:+.3}, {:+.3}, {:+.3}, {:+.3})\npeak torque ratio since reset {:.2}{}",
             s.time,
             real_time_factor,
@@ -81,10 +88,10 @@ impl Readouts {
             o.k,
             s.torque_ratio_peak,
             if s.diverged { format!("\n{}", s.message) } else { String::new() }
-        )));
-        for (i, (q, dq)) in self.joints.iter().enumerate() {
-            q.set_text_content(Some(&format!("{:.1}", s.q[i].to_degrees())));
-            dq.set_text_content(Some(&format!("{:.1}", s.dq[i].to_degrees())));
+        ));
+        for (i, (q, dq)) in self.joints.iter_mut().enumerate() {
+            q.set(&format!("{:.1}", s.q[i].to_degrees()));
+            dq.set(&format!("{:.1}", s.dq[i].to_degrees()));
         }
     }
 
@@ -93,17 +100,17 @@ impl Readouts {
     pub(super) fn show_bars(&mut self, lab: &Lab, peak: &Joints) {
         let settings = lab.settings();
         let hold_was_zero: [bool; 6] = std::array::from_fn(|i| self.red_hold[i] == 0);
-        for (i, (bar, value)) in self.bars.iter().enumerate() {
+        for (i, (length, over, value)) in self.bars.iter_mut().enumerate() {
             let ratio = peak[i].abs() / settings.torque_limits[i];
             // A transform, not a width: it changes no layout.
-            bar.style().set_property("transform", &format!("scaleX({:.3})", ratio.min(1.0))).ok();
+            length.set(&format!("scaleX({:.3})", ratio.min(1.0)));
             let hold = &mut self.red_hold[i];
             *hold = if ratio > 1.0 && !settings.torque_limit {
                 RED_HOLD_REFRESHES
             } else {
                 hold.saturating_sub(1)
             };
-            bar.set_attribute("data-over", flag(*hold > 0)).ok();
+            over.set(flag(*hold > 0));
             if *hold == RED_HOLD_REFRESHES {
                 let (kept, _) = self.over_peak[i];
                 if ratio > kept || hold_was_zero[i] {
@@ -113,7 +120,7 @@ impl Readouts {
             // A diverging law asks for 10⁵ N·m and more: in powers of ten then, so the column stays narrow.
             let text =
                 if peak[i].abs() < 1e4 { format!("{:+.1}", peak[i]) } else { format!("{:+.1e}", peak[i]) };
-            value.set_text_content(Some(&text));
+            value.set(&text);
         }
         let over: Vec<String> = (0..6)
             .filter(|&i| self.red_hold[i] > 0)
@@ -126,6 +133,6 @@ impl Readouts {
                 )
             })
             .collect();
-        self.over.set_text_content(Some(&over.join("\n")));
+        self.over.set(&over.join("\n"));
     }
 }
