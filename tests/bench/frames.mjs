@@ -5,7 +5,8 @@
 //   plots on; where it goes from window.labView.view.frameBreakdown().
 // - First frame: from navigation start (performance.timeOrigin) to the end of the first frame callback
 //   whose render was submitted (the page's 'puma:first-frame' mark), with the marks on the way: the
-//   document, the wasm module (fetched, compiled, instantiated), the GPU (adapter, device, pipelines).
+//   document, the wasm module (fetched, compiled, instantiated), the GPU adapter and device, the render
+//   pipelines, the panel's DOM.
 // - The browser's own main-thread work per frame, outside the callback (style, layout, paint, and the
 //   compositor's commit, which on a software compositor reads the WebGL canvas back and waits for the GPU
 //   process to finish drawing it), from a short Chromium trace: shown for what it is, without a target.
@@ -32,6 +33,9 @@ async function bootMarks(page) {
       documentMs: nav ? nav.responseEnd : NaN,
       domContentLoadedMs: nav ? nav.domContentLoadedEventEnd : NaN,
       moduleMs: mark('puma:module'),
+      deviceMs: mark('puma:device'),
+      pipelinesMs: mark('puma:pipelines'),
+      panelMs: mark('puma:panel'),
       gpuMs: mark('puma:gpu'),
       firstFrameMs: mark('puma:first-frame'),
     };
@@ -50,7 +54,7 @@ async function browserWork(page, ms) {
   const events = [];
   cdp.on('Tracing.dataCollected', (e) => events.push(...e.value));
   const complete = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
-  await cdp.send('Tracing.start', { categories: 'devtools.timeline,disabled-by-default-devtools.timeline', transferMode: 'ReportEvents' });
+  await cdp.send('Tracing.start', { categories: 'devtools.timeline,disabled-by-default-devtools.timeline,blink,cc,gpu', transferMode: 'ReportEvents' });
   await page.waitForTimeout(ms);
   await cdp.send('Tracing.end');
   await complete;
@@ -89,7 +93,8 @@ try {
     }));
     const backend = await page.evaluate(() => `${window.labView.backend} (${window.labView.view.adapter})`);
     if (run === RUNS - 1) work = await browserWork(page, 3000);
-    runs.push({ ...stats, fps, phases, boot, backend });
+    const counts1 = await page.evaluate(() => window.labView.view.renderCounts?.() ?? null);
+    runs.push({ ...stats, fps, phases, boot, backend, renders: counts1 });
     await page.close();
   }
   const pick = (f) => runs.map(f);
@@ -98,8 +103,12 @@ try {
   console.log(`frame budget, headless Chromium, ${runs[0].backend}, arm moving, panel and plots on; ${RUNS} runs of ${SECONDS} s, medians (range):`);
   console.log(`  main-thread time per frame: median ${med.medianMs.toFixed(2)} ms (${range(pick((r) => r.medianMs))}; target ≤ ${TARGET.medianMs} ms: ${verdict(med.medianMs, TARGET.medianMs)}), p95 ${med.p95Ms.toFixed(2)} ms (${range(pick((r) => r.p95Ms))}; target ≤ ${TARGET.p95Ms} ms: ${verdict(med.p95Ms, TARGET.p95Ms)}); ${median(pick((r) => r.fps)).toFixed(1)} frames/s delivered`);
   const names = Object.keys(runs[0].phases);
+  if (runs[0].renders) {
+    const unchanged = median(pick((r) => r.renders.unchanged / (r.renders.unchanged + r.renders.presented)));
+    console.log(`  frames not redrawn because nothing in view changed: ${(100 * unchanged).toFixed(1)} % (the arm is kept moving)`);
+  }
   console.log(`  where it goes (median / p95 ms): ${names.map((k) => `${k} ${median(pick((r) => r.phases[k].medianMs)).toFixed(2)} / ${median(pick((r) => r.phases[k].p95Ms)).toFixed(2)}`).join(', ')}`);
-  console.log(`  first frame after navigation: ${median(first).toFixed(0)} ms (${range(first).replace(/\.\d\d/g, '')}; the first run's cache cold; target ≤ ${TARGET.firstFrameMs} ms: ${verdict(median(first), TARGET.firstFrameMs)}); on the way (median ms): document ${median(pick((r) => r.boot.documentMs)).toFixed(0)}, wasm module ready ${median(pick((r) => r.boot.moduleMs)).toFixed(0)}, GPU and pipelines ready ${median(pick((r) => r.boot.gpuMs)).toFixed(0)}, first frame ${median(first).toFixed(0)}`);
+  console.log(`  first frame after navigation: ${median(first).toFixed(0)} ms (${range(first).replace(/\.\d\d/g, '')}; the first run's cache cold; target ≤ ${TARGET.firstFrameMs} ms: ${verdict(median(first), TARGET.firstFrameMs)}); on the way (median ms): document ${median(pick((r) => r.boot.documentMs)).toFixed(0)}, wasm module fetched, compiled and instantiated ${median(pick((r) => r.boot.moduleMs)).toFixed(0)}, GPU adapter and device ${median(pick((r) => r.boot.deviceMs)).toFixed(0)}, pipelines (shaders) ${median(pick((r) => r.boot.pipelinesMs)).toFixed(0)}, panel built ${median(pick((r) => r.boot.panelMs)).toFixed(0)}, view started ${median(pick((r) => r.boot.gpuMs)).toFixed(0)}, first frame ${median(first).toFixed(0)}`);
   if (work) {
     console.log(`  the browser's main-thread work per frame outside the callback (trace of the last run, no target): style and layout ${work.styleLayoutMs.toFixed(2)} ms, paint ${work.paintMs.toFixed(2)} ms, compositor commit ${work.commitMs.toFixed(2)} ms (of it reading the WebGL canvas back: ${work.canvasReadbackMs.toFixed(2)} ms); the callback itself ${work.callbackMs.toFixed(2)} ms under tracing`);
   }

@@ -49,6 +49,9 @@ extern "C" {
     /// `performance.now()` [ms].
     #[wasm_bindgen(js_namespace = performance)]
     fn now() -> f64;
+    /// `performance.mark(name)`: the boot's steps, for the frame bench's first-frame figure.
+    #[wasm_bindgen(js_namespace = performance)]
+    fn mark(name: &str);
 }
 
 /// The 3D view on one canvas: GPU context, renderer, camera, input state, the session it shows and the
@@ -106,6 +109,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
     let size = css_size(&canvas);
     fit_drawing_buffer(&canvas, size, 1.0);
     let gpu = Gpu::new(canvas.clone()).await?;
+    mark("puma:device");
     let render_scale = if gpu.software { SOFTWARE_RENDER_SCALE } else { 1.0 };
     // The page's frame loop reads `lost` after each frame and stops with a message.
     let device_lost = std::sync::Arc::new(std::sync::Mutex::new(None));
@@ -116,9 +120,12 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         }
     });
     let renderer = SceneRenderer::new(&gpu);
+    mark("puma:pipelines");
     // A stand-in until the first frame swaps in `window.lab`.
     let session = Session::new(Lab::new(Settings::default()).map_err(|e| JsValue::from_str(&e.to_string()))?);
     let q = session.lab().sim_state().q;
+    let panel = web_sys::window().and_then(|w| w.document()).and_then(|d| Panel::new(&d));
+    mark("puma:panel");
     Ok(View {
         canvas,
         gpu,
@@ -135,7 +142,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         goal: Pose::of(&Kinematics::new(&q)),
         gizmo_shown: false,
         trail_buffer: Vec::with_capacity(puma_core::session::TRAIL_LENGTH + 1),
-        panel: web_sys::window().and_then(|w| w.document()).and_then(|d| Panel::new(&d)),
+        panel,
         size,
         render_scale,
         hash: None,

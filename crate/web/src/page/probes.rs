@@ -120,6 +120,16 @@ impl View {
         out
     }
 
+    /// Frames drawn and presented, and frames not drawn because the canvas showed them already (nothing
+    /// in the scene, the camera or the canvas size changed): `{ presented, unchanged }`.
+    #[wasm_bindgen(js_name = renderCounts)]
+    pub fn render_counts(&self) -> Object {
+        let out = Object::new();
+        crate::api::convert::set(&out, "presented", &(self.renderer.presented as f64).into());
+        crate::api::convert::set(&out, "unchanged", &(self.renderer.unchanged_frames as f64).into());
+        out
+    }
+
     /// The A/B comparison lab's state (singularity handling off), as `lab.state()`, or null when the
     /// comparison is off; for tests and tools.
     #[wasm_bindgen(js_name = comparisonState)]

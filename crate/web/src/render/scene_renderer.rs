@@ -58,7 +58,25 @@ pub struct SceneRenderer {
     /// Vertex ranges of the depth-tested and the overlay lines.
     line_ranges: [core::ops::Range<u32>; 2],
     targets: Option<Targets>,
+    /// This frame's data as prepared: the globals, then the solids, then the line vertices.
     scratch: Vec<f32>,
+    /// The data, surface size and ranges of the frame last presented (`None` when the last frame was not
+    /// presented), and whether this frame's are the same: then the canvas already shows this frame, and
+    /// drawing it again would only cost main-thread and GPU time (a software rasteriser's on the same cores).
+    shown: Vec<f32>,
+    shown_key: Option<ShownKey>,
+    unchanged: bool,
+    /// Frames presented, and frames not drawn because the canvas showed them already.
+    pub presented: u64,
+    pub unchanged_frames: u64,
+}
+
+/// What, besides the data, decides the picture: the surface size and the draw ranges.
+#[derive(Clone, Debug, PartialEq)]
+struct ShownKey {
+    size: (u32, u32),
+    solid_ranges: [core::ops::Range<u32>; 3],
+    line_ranges: [core::ops::Range<u32>; 2],
 }
 
 fn buffer(gpu: &Gpu, label: &str, size: u64, usage: wgpu::BufferUsages) -> wgpu::Buffer {
@@ -208,10 +226,16 @@ impl SceneRenderer {
             line_ranges: [0..0, 0..0],
             targets: None,
             scratch,
+            shown: Vec::with_capacity(MAX_LINE_VERTICES * 7),
+            shown_key: None,
+            unchanged: false,
+            presented: 0,
+            unchanged_frames: 0,
         }
     }
 
-    /// Writes this frame's camera, solids and lines into the existing buffers (no GPU allocation).
+    /// Writes this frame's camera, solids and lines into the existing buffers (no GPU allocation), unless
+    /// they are the frame the canvas shows already.
     pub fn prepare(&mut self, gpu: &Gpu, scene: &Scene, camera: &OrbitCamera) {
         let (width, height) = (gpu.config.width, gpu.config.height);
         let view_proj = camera.view_projection(f64::from(width) / f64::from(height));
@@ -228,10 +252,8 @@ impl SceneRenderer {
             if gpu.encode_srgb { 1.0 } else { 0.0 },
         ]);
         self.scratch.extend([light.x as f32, light.y as f32, light.z as f32, 0.0]);
-        gpu.queue.write_buffer(&self.globals, 0, bytemuck::cast_slice(&self.scratch));
-
         // Solids: opaque, ghost (translucent), overlay, one after the other in the instance buffer.
-        self.scratch.clear();
+        let solids_start = self.scratch.len();
         let mut count = 0u32;
         for (k, (list, alpha)) in
             [(&scene.solids, 1.0), (&scene.ghost, GHOST_ALPHA), (&scene.overlay, 1.0)].into_iter().enumerate()
@@ -243,11 +265,7 @@ impl SceneRenderer {
             }
             self.solid_ranges[k] = start..count;
         }
-        if !self.scratch.is_empty() {
-            gpu.queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&self.scratch));
-        }
-
-        self.scratch.clear();
+        let lines_start = self.scratch.len();
         let mut vertices = 0u32;
         for (k, list) in [&scene.lines, &scene.overlay_lines].into_iter().enumerate() {
             let start = vertices;
@@ -257,10 +275,29 @@ impl SceneRenderer {
             }
             self.line_ranges[k] = start..vertices;
         }
-        if !self.scratch.is_empty() {
-            gpu.queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(&self.scratch));
+        self.unchanged =
+            self.shown_key.as_ref().is_some_and(|key| *key == self.key(gpu)) && self.shown == self.scratch;
+        if self.unchanged {
+            return;
+        }
+        let (globals, rest) = self.scratch.split_at(solids_start);
+        let (solids, lines) = rest.split_at(lines_start - solids_start);
+        gpu.queue.write_buffer(&self.globals, 0, bytemuck::cast_slice(globals));
+        if !solids.is_empty() {
+            gpu.queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(solids));
+        }
+        if !lines.is_empty() {
+            gpu.queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(lines));
         }
         self.ensure_targets(gpu);
+    }
+
+    fn key(&self, gpu: &Gpu) -> ShownKey {
+        ShownKey {
+            size: (gpu.config.width, gpu.config.height),
+            solid_ranges: self.solid_ranges.clone(),
+            line_ranges: self.line_ranges.clone(),
+        }
     }
 
     /// (Re)creates the MSAA and depth targets when the surface size changed (only then).
@@ -290,8 +327,14 @@ impl SceneRenderer {
     }
 
     /// Draws the prepared frame into the surface and presents it. Returns false when the frame was
-    /// skipped (surface outdated, lost or busy; it is reconfigured and the next frame draws).
+    /// skipped (surface outdated, lost or busy; it is reconfigured and the next frame draws); true, without
+    /// drawing, when the canvas shows this frame already.
     pub fn render(&mut self, gpu: &Gpu) -> bool {
+        if self.unchanged {
+            self.unchanged_frames += 1;
+            return true;
+        }
+        self.shown_key = None;
         let frame = match gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
                 frame
@@ -366,6 +409,9 @@ impl SceneRenderer {
         }
         gpu.queue.submit([encoder.finish()]);
         gpu.queue.present(frame);
+        std::mem::swap(&mut self.shown, &mut self.scratch);
+        self.shown_key = Some(self.key(gpu));
+        self.presented += 1;
         true
     }
 }
