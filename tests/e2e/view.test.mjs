@@ -2,7 +2,8 @@
 // gizmo's x arrow moves the goal along x and the arm follows; dragging a rotate ring turns the goal
 // without moving it; a plane handle moves it in its plane; a hovered handle is highlighted; dragging empty
 // space orbits the camera and leaves the goal alone; grabbing a link pushes the arm with a spring; touch
-// orbits and pinches; the wrist-lock overlay is drawn at the ready pose.
+// orbits and pinches; the wrist-lock overlay is drawn at the ready pose; a paused view is not drawn again
+// until something in it changes, and stays on screen meanwhile.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { labSuite, withLab, frames, screenshot, pixel } from './harness.mjs';
@@ -239,5 +240,38 @@ test('touch: one finger orbits, two fingers pinch to zoom', async () => {
     const d1 = await page.evaluate(() => window.labView.view.cameraDistance);
     assert.ok(d1 < d0 * 0.6, `pinching out zoomed in: camera distance ${d0.toFixed(2)} → ${d1.toFixed(2)} m`);
     assert.deepEqual(errors, [], `page errors: ${errors.join('\n')}`);
+  });
+});
+
+test('a paused view is not drawn again while nothing in it changes, stays on screen, and is drawn again when the camera moves', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    await gotoPose(page);
+    await page.click('[data-action="pause"]');
+    await frames(page);
+    await frames(page);
+    const counts = () => page.evaluate(() => window.labView.view.renderCounts());
+    const before = await counts();
+    await page.waitForTimeout(1000);
+    const still = await counts();
+    assert.ok(still.unchanged - before.unchanged >= 10, `frames not drawn again while paused: ${JSON.stringify([before, still])}`);
+    assert.ok(still.presented - before.presented <= 1, `frames drawn while paused: ${JSON.stringify([before, still])}`);
+    // The canvas keeps showing the last frame: the arm's links are drawn, over the background.
+    const png = await screenshot(page, 'view-paused-not-redrawn');
+    const box = await page.locator('#view').boundingBox();
+    const points = await page.evaluate(() => window.labView.view.linkPoints());
+    const [br, bg, bb] = pixel(png, box.x + 8, box.y + 8);
+    for (const i of [0, 3, 5]) {
+      const [r, g, b] = pixel(png, points[i][0] + box.x, points[i][1] + box.y);
+      assert.ok(Math.abs(r - br) + Math.abs(g - bg) + Math.abs(b - bb) > 60, `link ${i} drawn (${[r, g, b]}) over the background (${[br, bg, bb]})`);
+    }
+    // Zooming changes the view: it is drawn again.
+    const distance = await page.evaluate(() => window.labView.view.cameraDistance);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, -200);
+    await frames(page);
+    const zoomed = await counts();
+    assert.notEqual(await page.evaluate(() => window.labView.view.cameraDistance), distance, 'the wheel zoomed');
+    assert.ok(zoomed.presented > still.presented, `drawn again after zooming: ${JSON.stringify([still, zoomed])}`);
+    assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
