@@ -14,7 +14,7 @@ use crate::math::{Joints, Vec3};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::ready_pose;
 use crate::model::singularity_functions::SingularityFunctions;
-use crate::model::tick::Dynamics;
+use crate::model::tick::{Algorithms, Dynamics};
 use crate::push::Push;
 use crate::settings::Settings;
 use crate::sim::{State, check_command, integrate};
@@ -73,6 +73,8 @@ pub struct Lab {
     ticks: u64,
     /// The handout's functions this lab runs instead of its own solution (student code), kept by `reset`.
     handler: Option<Box<dyn CustomHandler>>,
+    /// The algorithms of the tick's model and singular law (the closed forms unless a benchmark asks).
+    algorithms: Algorithms,
 }
 
 impl Lab {
@@ -100,6 +102,7 @@ impl Lab {
             push: None,
             ticks: 0,
             handler: None,
+            algorithms: Algorithms::default(),
         };
         lab.reset(None)?;
         Ok(lab)
@@ -253,7 +256,7 @@ impl Lab {
     /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
     fn tick(&mut self) -> bool {
         let settings = self.settings;
-        let d = Dynamics::new(&self.state.q, &self.state.dq, settings.rotor_inertia);
+        let d = Dynamics::with(self.algorithms, &self.state.q, &self.state.dq, settings.rotor_inertia);
         let functions = SingularityFunctions::of(&d.kin);
         let locks = self.locks.update(&functions, &settings.singularity_bound);
         let weights = Weights::new(&functions, &settings.singularity_bound, settings.singularity_blend_band);
@@ -388,6 +391,13 @@ impl Lab {
     /// The handler set with `set_handler`, mutably (to read what it recorded).
     pub fn handler_mut(&mut self) -> Option<&mut (dyn CustomHandler + 'static)> {
         self.handler.as_deref_mut()
+    }
+
+    /// Runs the tick on `algorithms`: `Algorithms::Reference` is the general RNEA/CRBA path the closed forms
+    /// replaced, kept for the benchmark's ratio and the tests (the results agree to rounding).
+    #[doc(hidden)]
+    pub fn set_algorithms(&mut self, algorithms: Algorithms) {
+        self.algorithms = algorithms;
     }
 
     /// Ticks run since the last reset.

@@ -1,10 +1,37 @@
 //! The model at one state: what the controller and the integrator read during one servo tick (the
 //! "data" half of Pinocchio's model/data split; the constant model is `puma560`).
+//!
+//! Computed once per tick and shared by detection, control and integration: the kinematics (with the
+//! joints' sines and cosines), J, A and its Cholesky factor, b + G. By default A, b + G and G come from
+//! the closed forms of `closed_form.rs` and A⁻¹ from the unrolled `Cholesky6`; `Dynamics::new_reference`
+//! computes them with the general algorithms of `dynamics.rs` (RNEA, CRBA) and nalgebra's Cholesky, as
+//! every tick did before the closed forms: the tests' reference, and the benchmark's baseline.
 
+use super::cholesky::Cholesky6;
+use super::closed_form;
 use super::dynamics::{coriolis_and_gravity, gravity_torque, mass_matrix, mass_matrix_with_rotors};
 use super::kinematics::Kinematics;
+use super::puma560::{DOF, ROTOR_INERTIA};
 use crate::math::{Jacobian, Joints, MassMatrix};
 use nalgebra::{Cholesky, Const, Vector6};
+
+/// Which algorithms a tick's model quantities (and the singular law) come from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Algorithms {
+    /// The closed forms and the block-structured laws (the lab's default).
+    #[default]
+    ClosedForm,
+    /// The general algorithms (RNEA, CRBA, nalgebra's 6×6 factorisations): the reference the closed forms
+    /// are tested against and the benchmark's baseline.
+    Reference,
+}
+
+/// A⁻¹ as one of two factorisations of the same A.
+#[derive(Clone, Copy, Debug)]
+enum Factor {
+    Unrolled(Cholesky6),
+    Reference(Cholesky<f64, Const<6>>),
+}
 
 /// The model at one state: everything the controller and the integrator read during a tick.
 #[derive(Clone, Copy, Debug)]
@@ -14,36 +41,81 @@ pub struct Dynamics {
     pub kin: Kinematics,
     /// A(q), with the rotor inertia when it is on [kg·m²].
     pub a: MassMatrix,
-    a_factor: Cholesky<f64, Const<6>>,
+    a_factor: Factor,
     /// b(q, q̇) + G(q) [N·m].
     pub b_plus_g: Joints,
     /// The wrist-centre Jacobian.
     pub j: Jacobian,
+    /// The algorithms these quantities came from (the control laws follow the same choice).
+    pub algorithms: Algorithms,
 }
 
 impl Dynamics {
-    /// Computes the model at joint angles `q` \[rad\] and rates `dq` [rad/s]; `rotors` adds G²·Jm to A.
+    /// Computes the model at joint angles `q` \[rad\] and rates `dq` [rad/s] from the closed forms;
+    /// `rotors` adds G²·Jm to A.
     pub fn new(q: &Joints, dq: &Joints, rotors: bool) -> Self {
         let kin = Kinematics::new(q);
-        let a = if rotors { mass_matrix_with_rotors(&kin) } else { mass_matrix(&kin) };
+        let mut a = closed_form::mass_matrix(&kin.sin_q, &kin.cos_q);
+        if rotors {
+            for i in 0..DOF {
+                a[(i, i)] += ROTOR_INERTIA[i];
+            }
+        }
         // A is symmetric positive definite everywhere (tested over the whole joint range).
-        let a_factor = a.cholesky().expect("A(q) is positive definite");
-        Self { q: *q, dq: *dq, kin, a, a_factor, b_plus_g: coriolis_and_gravity(&kin, dq), j: kin.jacobian() }
+        let a_factor = Factor::Unrolled(Cholesky6::new(&a).expect("A(q) is positive definite"));
+        let b_plus_g = closed_form::coriolis_and_gravity(&kin.sin_q, &kin.cos_q, dq);
+        let j = kin.jacobian();
+        Self { q: *q, dq: *dq, kin, a, a_factor, b_plus_g, j, algorithms: Algorithms::ClosedForm }
+    }
+
+    /// The same quantities from the general algorithms (CRBA, RNEA, nalgebra's Cholesky): the reference.
+    pub fn new_reference(q: &Joints, dq: &Joints, rotors: bool) -> Self {
+        let kin = Kinematics::new(q);
+        let a = if rotors { mass_matrix_with_rotors(&kin) } else { mass_matrix(&kin) };
+        let a_factor = Factor::Reference(a.cholesky().expect("A(q) is positive definite"));
+        let b_plus_g = coriolis_and_gravity(&kin, dq);
+        Self {
+            q: *q,
+            dq: *dq,
+            kin,
+            a,
+            a_factor,
+            b_plus_g,
+            j: kin.jacobian(),
+            algorithms: Algorithms::Reference,
+        }
+    }
+
+    /// The model by the chosen `algorithms`.
+    pub fn with(algorithms: Algorithms, q: &Joints, dq: &Joints, rotors: bool) -> Self {
+        match algorithms {
+            Algorithms::ClosedForm => Self::new(q, dq, rotors),
+            Algorithms::Reference => Self::new_reference(q, dq, rotors),
+        }
     }
 
     /// A⁻¹ x, by the Cholesky factor.
     pub fn solve_a(&self, x: &Joints) -> Joints {
-        self.a_factor.solve(x)
+        match &self.a_factor {
+            Factor::Unrolled(factor) => factor.solve(x),
+            Factor::Reference(factor) => factor.solve(x),
+        }
     }
 
     /// A⁻¹ M for a 6-column matrix M.
     pub fn solve_a_matrix(&self, m: &Jacobian) -> Jacobian {
-        self.a_factor.solve(m)
+        match &self.a_factor {
+            Factor::Unrolled(factor) => factor.solve_matrix(m),
+            Factor::Reference(factor) => factor.solve(m),
+        }
     }
 
-    /// G(q) alone (one more RNEA pass; only the modes without dynamic decoupling need it).
+    /// G(q) alone (only the modes without dynamic decoupling need it).
     pub fn gravity(&self) -> Joints {
-        gravity_torque(&self.kin)
+        match self.algorithms {
+            Algorithms::ClosedForm => closed_form::gravity_torque(&self.kin.sin_q, &self.kin.cos_q),
+            Algorithms::Reference => gravity_torque(&self.kin),
+        }
     }
 
     /// The wrist centre's twist ẋ = J q̇ = [v; ω].
