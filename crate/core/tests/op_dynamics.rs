@@ -139,3 +139,36 @@ fn the_lab_solution_is_the_plain_law_with_handling_off_and_outside_every_band() 
         }
     }
 }
+
+#[dual_test]
+fn the_shared_singular_law_matches_the_reference_form_inside_every_set_of_locks() {
+    let mut rng = Rng::new(15);
+    let gains = Gains::from(&Settings::default());
+    for bits in 1..8u8 {
+        let locks = Locks { head: bits & 1 != 0, elbow: bits & 2 != 0, wrist: bits & 4 != 0 };
+        let mut worst: f64 = 0.0;
+        for sample in 0..50 {
+            // Inside the locks, and with all three (every fifth sample) exactly on them, at the ready pose.
+            // (A subset of the locks exactly on all three leaves M singular, where any two roundings of
+            // the least-squares fallback may differ.)
+            let q = if bits == 7 && sample % 5 == 0 {
+                puma_core::model::puma560::ready_pose()
+            } else {
+                inside(&locks, &mut rng)
+            };
+            let (dq, rotors) = (rng.joints(0.3), sample % 2 == 0);
+            let (d, reference) = (Dynamics::new(&q, &dq, rotors), Dynamics::new_reference(&q, &dq, rotors));
+            let f_prime = random_f_prime(&mut rng);
+            let dx = Vector6::from_fn(|_, _| rng.range(-0.2, 0.2));
+            let selection = get_nonsingular_selection(&d.kin, &locks);
+            let gamma_0 = get_escape_torque(&reference, &dx, &locks, &gains.joint, None);
+            let bias = d.kin.bias_acceleration(&d.dq);
+            let tau = op_dynamics_singular(&d, &f_prime, &bias, &selection, &gamma_0);
+            let expected = op_dynamics_singular(&reference, &f_prime, &bias, &selection, &gamma_0);
+            let error = max_abs((tau - expected).iter().copied()) / expected.amax().max(1.0);
+            assert!(error < 1e-9, "{locks:?} at {q:?}: shared law differs from the reference by {error:e}");
+            worst = worst.max(error);
+        }
+        assert!(worst > 0.0, "{locks:?}: the two forms agree bit for bit: is the reference form still run?");
+    }
+}

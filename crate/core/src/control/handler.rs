@@ -8,9 +8,11 @@ use super::gains::Gains;
 use super::get_escape_torque::{get_escape_torque, goal_configuration};
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
 use super::laws::op_goto_selected;
-use super::op_dynamics::{blend, op_dynamics_plain, op_dynamics_singular};
+use super::op_dynamics::{
+    TaskInertia, blend, op_dynamics_plain, op_dynamics_singular, op_dynamics_singular_shared,
+};
 use crate::math::Joints;
-use crate::model::tick::Dynamics;
+use crate::model::tick::{Algorithms, Dynamics};
 use crate::settings::Settings;
 use core::any::Any;
 use core::fmt;
@@ -124,7 +126,7 @@ pub fn switching_law<H: SingularityHandler + ?Sized>(
     if !input.gains.handling.enabled || locks.count() == 0 {
         return Ok(op_dynamics_plain(input.d, f_prime, &bias));
     }
-    singular_law(handler, input, f_prime, &bias, &locks)
+    singular_law(handler, input, f_prime, &bias, &locks, &mut None)
 }
 
 /// The singular law for `locks` with `handler`'s S and Γ0; a goto's f′ is saturated after the selection.
@@ -134,6 +136,7 @@ fn singular_law<H: SingularityHandler + ?Sized>(
     f_prime: &Vector6<f64>,
     bias: &Vector6<f64>,
     locks: &Locks,
+    task_inertia: &mut Option<TaskInertia>,
 ) -> Result<Joints, HandlerError> {
     let selection = handler.selection(input, locks)?;
     let gamma_0 = handler.escape_torque(input, f_prime, locks)?;
@@ -142,7 +145,14 @@ fn singular_law<H: SingularityHandler + ?Sized>(
     } else {
         *f_prime
     };
-    Ok(op_dynamics_singular(input.d, &f_prime, bias, &selection, &gamma_0))
+    let d = input.d;
+    Ok(match d.algorithms {
+        Algorithms::ClosedForm => {
+            let task_inertia = task_inertia.get_or_insert_with(|| TaskInertia::new(d));
+            op_dynamics_singular_shared(d, task_inertia, &f_prime, bias, &selection, &gamma_0)
+        }
+        Algorithms::Reference => op_dynamics_singular(d, &f_prime, bias, &selection, &gamma_0),
+    })
 }
 
 /// The lab's own solution of the handout's three functions.
@@ -187,11 +197,13 @@ impl SingularityHandler for LabSolution {
             return switching_law(self, input, f_prime);
         }
         let bias = input.d.kin.bias_acceleration(&input.d.dq);
+        // Λ⁻¹ once for every singular law of the blend.
+        let mut task_inertia = None;
         blend(&input.detection.weights, |subset| {
             if subset.count() == 0 {
                 Ok(op_dynamics_plain(input.d, f_prime, &bias))
             } else {
-                singular_law(self, input, f_prime, &bias, subset)
+                singular_law(self, input, f_prime, &bias, subset, &mut task_inertia)
             }
         })
     }

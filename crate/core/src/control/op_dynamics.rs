@@ -6,7 +6,8 @@
 use super::detection::{Locks, Weights};
 use super::get_nonsingular_selection::Selection;
 use crate::math::{Joints, Mat3};
-use crate::model::tick::Dynamics;
+use crate::model::cholesky::Cholesky6;
+use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
 
 /// The 3×3 inverse, or the pseudo-inverse when the block is singular to working precision.
@@ -81,6 +82,9 @@ pub fn reduced_dynamics(d: &Dynamics, selection: &Selection) -> ReducedDynamics 
 /// directions are then linearised exactly (S ẍ = S f′, up to Ṡ), and with S = I the law *is* the plain
 /// one, which is what makes blending the two continuous. Γ0 needs no b or G of its own ("don't worry about
 /// B or G"); the projection I − J_rᵀ Λ_r J_r A⁻¹ keeps it out of the controlled directions.
+///
+/// With `Algorithms::ClosedForm` (the lab's default) this is `op_dynamics_singular_shared` on this tick's
+/// `TaskInertia`; `Algorithms::Reference` forms J_r, A⁻¹J_rᵀ and Λ_r as 6×6 matrices as written above.
 pub fn op_dynamics_singular(
     d: &Dynamics,
     f_prime: &Vector6<f64>,
@@ -88,12 +92,68 @@ pub fn op_dynamics_singular(
     selection: &Selection,
     gamma_0: &Joints,
 ) -> Joints {
+    if d.algorithms == Algorithms::ClosedForm {
+        return op_dynamics_singular_shared(d, &TaskInertia::new(d), f_prime, bias, selection, gamma_0);
+    }
     let ReducedDynamics { j_r, lambda_r, a_inv_j_r_t } = reduced_dynamics(d, selection);
     // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
     let task = lambda_r * (selection.s * (f_prime - bias));
     // (I − J_rᵀ Λ_r J_r A⁻¹) Γ0 = Γ0 − J_rᵀ Λ_r (J_r A⁻¹ Γ0), and J_r A⁻¹ = (A⁻¹ J_rᵀ)ᵀ.
     let null_space_part = gamma_0 - j_r.transpose() * (lambda_r * (a_inv_j_r_t.transpose() * gamma_0));
     j_r.transpose() * task + null_space_part + d.b_plus_g
+}
+
+/// The inverse of the wrist centre's operational inertia, Λ⁻¹ = J A⁻¹ Jᵀ, computed once per tick and
+/// shared by every singular law of the tick (a blend runs up to seven): each law's Λ_r⁻¹ is S Λ⁻¹ Sᵀ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TaskInertia {
+    /// J A⁻¹ Jᵀ [1/kg, m/(kg·m²), 1/(kg·m²)].
+    pub lambda_inv: Matrix6<f64>,
+}
+
+impl TaskInertia {
+    /// Λ⁻¹ at `d`: six solves with A's factor, then J times them (J's upper-right block is zero).
+    pub fn new(d: &Dynamics) -> Self {
+        let a_inv_j_t = d.solve_a_matrix(&d.j.transpose());
+        // Row i of J A⁻¹Jᵀ: the linear rows (i < 3) see only the arm's three columns of J.
+        let lambda_inv = Matrix6::from_fn(|i, k| {
+            let joints = if i < 3 { 3 } else { 6 };
+            (0..joints).map(|j| d.j[(i, j)] * a_inv_j_t[(j, k)]).sum()
+        });
+        Self { lambda_inv }
+    }
+}
+
+/// The singular law (3) of `op_dynamics_singular`, rearranged to share `TaskInertia` across laws:
+///
+/// with M = S Λ⁻¹ Sᵀ = J_r A⁻¹ J_rᵀ (so Λ_r = M⁻¹) and y = S (f′ − J̇ q̇ − J A⁻¹ Γ0),
+/// τ = J_rᵀ Λ_r S (f′ − J̇ q̇) + Γ0 − J_rᵀ Λ_r J_r A⁻¹ Γ0 + b + G = Jᵀ Sᵀ (M⁻¹ y) + Γ0 + b + G:
+/// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r. The same algebra, so
+/// the result differs from the reference form only by rounding; a rank-deficient M takes the same
+/// least-squares fallback.
+pub fn op_dynamics_singular_shared(
+    d: &Dynamics,
+    task_inertia: &TaskInertia,
+    f_prime: &Vector6<f64>,
+    bias: &Vector6<f64>,
+    selection: &Selection,
+    gamma_0: &Joints,
+) -> Joints {
+    let (s, rows) = (&selection.s, selection.rows);
+    // M = S Λ⁻¹ Sᵀ on its n′×n′ block, the identity past it (as in `reduced_dynamics`).
+    let lambda_inv_s_t = task_inertia.lambda_inv * s.transpose();
+    let mut m = s * lambda_inv_s_t;
+    for k in rows..6 {
+        m[(k, k)] = 1.0;
+    }
+    let a_inv_gamma_0 = d.solve_a(gamma_0);
+    let y = s * (f_prime - bias - d.j * a_inv_gamma_0);
+    let z = match Cholesky6::new(&m) {
+        Some(factor) => factor.solve(&y),
+        // J_r lost rank (a combination the selection does not cover): least squares instead.
+        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()) * y,
+    };
+    d.j.transpose() * (s.transpose() * z) + gamma_0 + d.b_plus_g
 }
 
 /// The blend of the laws of every subset of locks (the lab's improvement on switching at the flags):
