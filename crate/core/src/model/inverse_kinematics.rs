@@ -216,8 +216,7 @@ pub fn arm_solutions(p_wrist_in_base: &Vec3) -> ArmSolutions {
 /// into its range or clamped onto it; none when it is not finite) and q6 the rest, one branch.
 pub fn wrist_solutions(q_arm: &[f64; 3], base_from_wrist: &Mat3, q4_at_singularity: f64) -> WristSolutions {
     let mut out = WristSolutions::default();
-    let q = Joints::new(q_arm[0], q_arm[1], q_arm[2], 0.0, 0.0, 0.0);
-    let r03 = Kinematics::new(&q).base_from_link[2].rotation;
+    let r03 = Kinematics::arm_rotation(q_arm);
     let r36 = r03.transpose() * base_from_wrist;
     let c5 = -r36[(1, 2)];
     let s5 = r36[(0, 2)].hypot(r36[(2, 2)]);

@@ -26,6 +26,23 @@ fn modified_dh(sa: f64, ca: f64, a: f64, d: f64, sq: f64, cq: f64) -> Transform 
     }
 }
 
+/// R_{0,i} = R_{0,i−1} Rx(α) Rz(q) for joint i (0-based) from `prev` = R_{0,i−1}: Rx permutes (and
+/// negates) the previous columns, Rz mixes the first two; 12 products instead of a 27-product matrix
+/// multiplication.
+#[inline]
+fn next_rotation(prev: &Mat3, i: usize, sq: f64, cq: f64) -> Mat3 {
+    let (r0, r1, r2) =
+        (prev.column(0).into_owned(), prev.column(1).into_owned(), prev.column(2).into_owned());
+    let (m1, m2) = if SIN_ALPHA[i] > 0.5 {
+        (r2, -r1)
+    } else if SIN_ALPHA[i] < -0.5 {
+        (-r2, r1)
+    } else {
+        (r1, r2)
+    };
+    Mat3::from_columns(&[r0 * cq + m1 * sq, m1 * cq - r0 * sq, m2])
+}
+
 /// Rx(α_{i−1}) w for joint i (0-based): α is 0 or ±π/2, so the rotation is a signed swap of y and z.
 #[inline]
 fn rx(i: usize, w: Vec3) -> Vec3 {
@@ -78,23 +95,25 @@ impl Kinematics {
         });
         let mut base_from_link = parent_from_link;
         for i in 1..DOF {
-            // R_{0,i} = R_{0,i−1} Rx(α) Rz(q): Rx permutes (and negates) the previous columns, Rz mixes
-            // the first two; 12 products instead of a 27-product matrix multiplication.
             let prev = base_from_link[i - 1];
-            let (r0, r1, r2) = (prev.axis(0), prev.axis(1), prev.axis(2));
-            let (m1, m2) = if SIN_ALPHA[i] > 0.5 {
-                (r2, -r1)
-            } else if SIN_ALPHA[i] < -0.5 {
-                (-r2, r1)
-            } else {
-                (r1, r2)
-            };
-            let (sq, cq) = (sin_q[i], cos_q[i]);
-            let rotation = Mat3::from_columns(&[r0 * cq + m1 * sq, m1 * cq - r0 * sq, m2]);
+            let rotation = next_rotation(&prev.rotation, i, sin_q[i], cos_q[i]);
             let translation = prev.rotation * parent_from_link[i].translation + prev.translation;
             base_from_link[i] = Transform { rotation, translation };
         }
         Self { parent_from_link, base_from_link, sin_q, cos_q }
+    }
+
+    /// R03, the orientation of frame 3 in the base frame, at the arm angles `q_arm` = (q1, q2, q3) \[rad\]:
+    /// the same products as `Kinematics::new` (bit for bit), without the wrist's three frames or any
+    /// translation (the inverse kinematics needs it once per arm solution).
+    pub fn arm_rotation(q_arm: &[f64; 3]) -> Mat3 {
+        let (s1, c1) = q_arm[0].sin_cos();
+        let mut rotation = modified_dh(SIN_ALPHA[0], COS_ALPHA[0], LINK_A[0], LINK_D[0], s1, c1).rotation;
+        for (i, q) in q_arm.iter().enumerate().skip(1) {
+            let (sq, cq) = q.sin_cos();
+            rotation = next_rotation(&rotation, i, sq, cq);
+        }
+        rotation
     }
 
     /// Joint i's axis z_i in the base frame (0-based i).
