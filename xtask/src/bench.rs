@@ -5,8 +5,11 @@ use crate::root;
 use crate::setup::{self, run};
 use std::process::Command;
 
-/// The benchmarked cases: three modes far from singularities, and `goto` inside all three locks.
+/// The benchmarked cases: three modes far from singularities, and `goto` inside all three locks. Each
+/// also runs as `NAME-reference`, on the general algorithms the closed forms replaced.
 const MODES: [&str; 4] = ["float", "jgoto", "goto", "goto-singular"];
+/// The targets in wasm [ns per tick] (issue 16): `goto` off singularities, and inside all three locks.
+const WASM_TARGETS: [(&str, f64); 2] = [("goto", 500.0), ("goto-singular", 800.0)];
 /// Ticks per criterion iteration (crate/core/benches/tick.rs).
 const TICKS_PER_ITERATION: f64 = 100.0;
 
@@ -27,10 +30,11 @@ pub fn command() -> Result<(), String> {
     let root = root();
     println!("xtask: native ticks (criterion)");
     run(Command::new("cargo").args(["bench", "-p", "puma-core", "--bench", "tick"]).current_dir(&root))?;
-    let native: Vec<f64> = MODES
-        .iter()
-        .map(|mode| {
-            let path = root.join(format!("target/criterion/tick/{mode}/new/estimates.json"));
+    // Each mode, then its reference: [closed form, reference] per mode.
+    let cases = || MODES.iter().flat_map(|mode| [mode.to_string(), format!("{mode}-reference")]);
+    let native: Vec<f64> = cases()
+        .map(|case| {
+            let path = root.join(format!("target/criterion/tick/{case}/new/estimates.json"));
             let json = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
             number_after(&json, "\"median\"", "point_estimate")
                 .map(|ns| ns / TICKS_PER_ITERATION)
@@ -50,28 +54,38 @@ pub fn command() -> Result<(), String> {
         return Err(format!("the Node benchmark failed:\n{text}{}", String::from_utf8_lossy(&out.stderr)));
     }
     let json = text.lines().last().unwrap_or_default();
-    let wasm: Vec<f64> = MODES
-        .iter()
-        .map(|mode| {
-            number_after(json, &format!("\"{mode}\""), "median").ok_or(format!("no {mode} in {json}"))
+    let wasm: Vec<f64> = cases()
+        .map(|case| {
+            number_after(json, &format!("\"{case}\""), "median").ok_or(format!("no {case} in {json}"))
         })
         .collect::<Result<_, String>>()?;
 
-    println!("\nServo tick (model + controller + integration), median over repetitions, this machine:");
-    println!("| mode | native [ns] | wasm in Node [ns] | wasm / native | real-time factor (wasm, 1 kHz) |");
-    println!("|---|---|---|---|---|");
+    println!("\nServo tick (model + controller + integration), median over repetitions, this machine;");
+    println!("closed forms (the lab's tick) and, in the same run, the reference algorithms they replaced:");
+    println!(
+        "| mode | native [ns] | native reference [ns] | speed-up | wasm in Node [ns] | wasm target [ns] | \
+         wasm reference [ns] | speed-up | wasm / native | real-time factor (wasm, 1 kHz) |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     for (i, mode) in MODES.iter().enumerate() {
+        let (n, n_ref, w, w_ref) = (native[2 * i], native[2 * i + 1], wasm[2 * i], wasm[2 * i + 1]);
+        let target = match WASM_TARGETS.iter().find(|(m, _)| m == mode) {
+            Some((_, target)) => format!("≤ {target:.0} ({})", if w <= *target { "met" } else { "not met" }),
+            None => "—".to_string(),
+        };
         println!(
-            "| {mode} | {:.0} | {:.0} | {:.2} | {:.0}× |",
-            native[i],
-            wasm[i],
-            wasm[i] / native[i],
-            1e6 / wasm[i]
+            "| {mode} | {n:.0} | {n_ref:.0} | {:.2}× | {w:.0} | {target} | {w_ref:.0} | {:.2}× | {:.2} | {:.0}× |",
+            n_ref / n,
+            w_ref / w,
+            w / n,
+            1e6 / w
         );
     }
     println!(
-        "(target: goto at most 1000 ns in wasm; goto-singular is goto in all three locks, the singular law)"
+        "(goto-singular is goto in all three locks, the singular law; reference = RNEA, CRBA and nalgebra's \
+         6×6 factorisations, `Algorithms::Reference`)"
     );
+    let wasm: Vec<f64> = wasm.iter().step_by(2).copied().collect();
     // The same gotos with the JavaScript reference student as the controller (`setStudentCode`).
     for mode in ["goto", "goto-singular"] {
         let key = format!("\"{mode}-student\"");

@@ -1,11 +1,13 @@
 //! Native time per servo tick (model + controller + integration) for `float`, `jgoto`, `goto` and `goto`
-//! inside all three locks (the singular law),
-//! measured by criterion; `cargo xtask bench` reads the medians and sets them beside the wasm figures.
+//! inside all three locks (the singular law), measured by criterion, each also as `NAME-reference` on the
+//! general algorithms the closed forms replaced (`Algorithms::Reference`: RNEA, CRBA, nalgebra's 6×6
+//! factorisations); `cargo xtask bench` reads the medians and sets them beside the wasm figures.
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
     use criterion::{BenchmarkId, Criterion, Throughput};
     use puma_core::control::modes::Mode;
+    use puma_core::model::tick::Algorithms;
     use puma_core::{Joints, Lab, Settings, Vec3};
     use std::time::Duration;
 
@@ -14,8 +16,14 @@ mod native {
 
     /// A lab moving toward its goal in `mode`; `goto-singular` is `goto` from the ready pose (all three
     /// locks, the singular law), the others start far from every singularity.
+    /// A `NAME-reference` case runs on the reference algorithms.
     fn lab(name: &str) -> Lab {
         let mut lab = Lab::new(Settings::default()).expect("defaults are valid");
+        let (name, algorithms) = match name.strip_suffix("-reference") {
+            Some(name) => (name, Algorithms::Reference),
+            None => (name, Algorithms::ClosedForm),
+        };
+        lab.set_algorithms(algorithms);
         if name == "goto-singular" {
             lab.load_preset("ready-all-three").expect("known preset");
             return lab;
@@ -31,7 +39,11 @@ mod native {
         let mut group = c.benchmark_group("tick");
         group.throughput(Throughput::Elements(u64::from(TICKS)));
         group.measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-        for name in ["float", "jgoto", "goto", "goto-singular"] {
+        for name in ["float", "jgoto", "goto", "goto-singular"]
+            .into_iter()
+            .flat_map(|m| [m.to_string(), format!("{m}-reference")])
+        {
+            let name = name.as_str();
             group.bench_with_input(BenchmarkId::from_parameter(name), &name, |b, &name| {
                 let mut l = lab(name);
                 let mut done = 0;

@@ -11,6 +11,7 @@ use puma_core::control::modes::Mode;
 use puma_core::error::{InputError, JsNumber};
 use puma_core::lab::{Lab, MAX_STEP_TICKS};
 use puma_core::math::{Joints, Vec3};
+use puma_core::model::tick::Algorithms;
 use puma_core::settings::Settings;
 use wasm_bindgen::prelude::*;
 
@@ -188,6 +189,15 @@ impl JsLab {
     #[wasm_bindgen(js_name = setStudentCode)]
     pub fn set_student_code(&mut self, code: JsValue) -> Result<(), JsError> {
         super::student::set_student_code(&mut self.lab, &code).map_err(|e| js_error("setStudentCode", &e))
+    }
+
+    /// Internal, for `tests/bench/tick.mjs` only (not part of `spec/js-api.md`): `true` runs the tick on
+    /// the general algorithms the closed forms replaced (RNEA, CRBA, nalgebra's factorisations), so that
+    /// the benchmark times both in one run; `false` (the default) on the closed forms.
+    #[doc(hidden)]
+    #[wasm_bindgen(js_name = __benchReferenceAlgorithms, skip_typescript)]
+    pub fn bench_reference_algorithms(&mut self, reference: bool) {
+        self.lab.set_algorithms(if reference { Algorithms::Reference } else { Algorithms::ClosedForm });
     }
 
     /// The names of every mode.
