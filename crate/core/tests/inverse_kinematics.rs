@@ -284,3 +284,33 @@ fn non_finite_input_gives_none() {
         }
     }
 }
+
+/// `nearest` skips the wrist solutions of arms too far away; this pins that it still returns exactly,
+/// bit for bit, the first nearest of all solutions in branch order, on random goals seen from random
+/// configurations (many of them near the other branches, at the wrist lock, or on the head cylinder).
+#[dual_test]
+fn nearest_is_exactly_the_nearest_of_all_solutions() {
+    let mut rng = Rng::new(1616);
+    let mut pruned_branches_exist = false;
+    for sample in 0..2000 {
+        let mut goal = rng.q();
+        if sample % 7 == 0 {
+            goal[4] = 0.0; // the wrist lock: one wrist branch, q4 kept
+        }
+        let (p, r) = pose(&goal);
+        // From a configuration near the goal, or anywhere.
+        let q = if sample % 2 == 0 { goal + rng.joints(0.3) } else { rng.q() };
+        let all = solutions(&p, &r, q[3]);
+        let mut expected: Option<(f64, Joints)> = None;
+        for s in all.iter() {
+            let d = (s - q).norm_squared();
+            if expected.is_none_or(|(best, _)| d < best) {
+                expected = Some((d, *s));
+            }
+        }
+        pruned_branches_exist |= all.len() > 4;
+        let found = nearest(&q, &p, &r);
+        assert_eq!(found, expected.map(|(_, s)| s), "nearest from {q:?} to the pose of {goal:?}");
+    }
+    assert!(pruned_branches_exist, "no goal had more than one arm branch: the test checks nothing");
+}

@@ -271,14 +271,34 @@ pub fn solutions(p_wrist_in_base: &Vec3, base_from_wrist: &Mat3, q4_at_singulari
 /// Nearest in the Euclidean joint-space metric Σ (q_i − q_current,i)² \[rad²\] (the first of equals in
 /// branch order). At a wrist lock the current q4 is kept and q6 takes the rest of q4 + q6.
 pub fn nearest(q_current: &Joints, p_goal: &Vec3, r_goal: &Mat3) -> Option<Joints> {
-    let mut best: Option<(f64, Joints)> = None;
-    for q in solutions(p_goal, r_goal, q_current[3]).iter() {
-        let distance = (q - q_current).norm_squared();
-        if best.is_none_or(|(d, _)| distance < d) {
-            best = Some((distance, *q));
+    // The arm solutions nearest first by their own share of the distance: the wrist's share only adds
+    // to it, so once an arm's share exceeds the best full distance found (with a margin far above the
+    // rounding of the two sums), neither it nor any later arm can hold a nearer solution, and their wrist
+    // solutions are never computed. Ties still go to the first in branch order (arm-major, as
+    // `solutions` lists them), so the result is exactly that of a search over every solution.
+    let arms = arm_solutions(p_goal);
+    let mut order = [(0.0, 0); MAX_ARM_SOLUTIONS];
+    for (k, arm) in arms.iter().enumerate() {
+        order[k] = ((0..3).map(|i| (arm[i] - q_current[i]).powi(2)).sum::<f64>(), k);
+    }
+    let order = &mut order[..arms.len()];
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut best: Option<(f64, usize, Joints)> = None;
+    for &(arm_distance, k) in order.iter() {
+        if best.is_some_and(|(d, _, _)| arm_distance > d * (1.0 + 1e-9)) {
+            break;
+        }
+        let arm = arms.as_slice()[k];
+        for (w, wrist) in wrist_solutions(&arm, r_goal, q_current[3]).iter().enumerate() {
+            let q = Joints::new(arm[0], arm[1], arm[2], wrist[0], wrist[1], wrist[2]);
+            let distance = (q - q_current).norm_squared();
+            let rank = k * MAX_WRIST_SOLUTIONS + w;
+            if best.is_none_or(|(d, r, _)| distance < d || (distance == d && rank < r)) {
+                best = Some((distance, rank, q));
+            }
         }
     }
-    best.map(|(_, q)| q)
+    best.map(|(_, _, q)| q)
 }
 
 /// Of all arm solutions (q1, q2, q3) within the limits for the wrist centre at `p_goal` [m, base frame],
