@@ -4,7 +4,8 @@
 // message over the view with a Reload button, and the status line says "Stopped".
 
 const status = document.getElementById('status');
-const canvas = document.getElementById('view');
+/** The view's canvas; replaced by a fresh one when the WebGPU module falls back to the WebGL2 one. */
+let canvas = document.getElementById('view');
 /** How long the page may take to draw its first frame before it says so [ms]. */
 const READY_TIMEOUT_MS = 10_000;
 
@@ -44,7 +45,7 @@ function ready() {
   if (!stopped && document.body.dataset.stopped === '1') {
     document.getElementById('failure').hidden = true;
     delete document.body.dataset.stopped;
-    status.textContent = `Rendering with ${window.labView?.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
+    status.textContent = renderingText();
   }
 }
 
@@ -63,20 +64,56 @@ function frameStats() {
   return { frames: sorted.length, medianMs: at(0.5), p95Ms: at(0.95) };
 }
 
-async function boot() {
-  // Imported here rather than at the top, so that a module that fails to load is reported like any other
-  // failure instead of leaving this script unrun.
-  const { default: init, Lab, start } = await import('./pkg/puma_lab.js');
-  stage = 'loading the simulation module';
-  await init();
-  const lab = new Lab();
-  window.lab = lab;
-  let view;
-  stage = 'opening the GPU';
+/** What the status line says while the page draws: the renderer, and why it is not WebGPU after a fallback. */
+function renderingText() {
+  const view = window.labView;
+  const name = view?.backend === 'webgpu' ? 'WebGPU' : 'WebGL2';
+  return view?.fallback ? `Rendering with ${name} (the WebGPU module found no GPU device)` : `Rendering with ${name}`;
+}
+
+/** Starts the view of module `exports` on the canvas; on failure returns the error instead. */
+async function startView(exports) {
   try {
-    view = await start(canvas);
+    return { view: await exports.start(canvas) };
   } catch (error) {
-    window.labView = { backend: 'none', frameStats };
+    return { error };
+  }
+}
+
+async function boot() {
+  // The loader is imported here rather than at the top, so that a module that fails to load is reported
+  // like any other failure instead of leaving this script unrun. It picks the module before downloading it.
+  stage = 'choosing the renderer';
+  const { chooseModule, loadModule, setLabModule } = await import('./loader.js');
+  let { name } = await chooseModule();
+  stage = 'loading the simulation module';
+  let exports = await loadModule(name);
+  let lab = new exports.Lab();
+  window.lab = lab;
+  stage = 'opening the GPU';
+  let { view, error } = await startView(exports);
+  let fallback = null;
+  if (!view && name === 'webgpu') {
+    // An adapter but no device: the WebGL2 module, on a fresh canvas (this one holds a WebGPU context,
+    // and a canvas never changes its context type).
+    const why = String(error instanceof Error ? error.message : error).split('\n')[0]; // not the stack
+    fallback = `the WebGPU module could not open the GPU (${why}); the WebGL2 module was loaded instead`;
+    console.warn(`PUMA Lab: ${fallback}`);
+    lab.free();
+    const fresh = canvas.cloneNode(false);
+    canvas.replaceWith(fresh);
+    canvas = fresh;
+    name = 'webgl2';
+    stage = 'loading the simulation module';
+    exports = await loadModule(name);
+    lab = new exports.Lab();
+    window.lab = lab;
+    stage = 'opening the GPU';
+    ({ view, error } = await startView(exports));
+  }
+  setLabModule(name, exports);
+  if (!view) {
+    window.labView = { backend: 'none', module: name, fallback, frameStats };
     clearTimeout(readyTimer);
     showError(`PUMA Lab needs WebGPU or WebGL2 to draw the arm, and neither is available here: ${error}`);
     document.body.dataset.ready = '1';
@@ -92,7 +129,9 @@ async function boot() {
     const local = view.gizmoHandles();
     return Object.fromEntries(Object.entries(local).map(([name, xy]) => [name, toClient(xy)]));
   };
-  window.labView = { backend: view.backend, view, frameStats, gizmoHandles };
+  // `module` is the wasm module the page loaded ('webgpu' or 'webgl2'); `fallback` says why it is not the
+  // WebGPU one although the browser offered an adapter (null otherwise).
+  window.labView = { backend: view.backend, module: name, fallback, view, frameStats, gizmoHandles };
 
   // DOM events become commands for the next frame (the frame loop is one-way).
   canvas.addEventListener('pointerdown', (e) => {
@@ -105,7 +144,7 @@ async function boot() {
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   document.getElementById('reset-view').addEventListener('click', () => view.resetView());
   document.getElementById('notice-close').addEventListener('click', () => { document.getElementById('notice').hidden = true; });
-  status.textContent = `Rendering with ${view.backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
+  status.textContent = renderingText();
   // A lost GPU: the WebGL2 context (the canvas says so) or the WebGPU device (the view records it).
   canvas.addEventListener('webglcontextlost', (e) => {
     e.preventDefault();

@@ -75,7 +75,7 @@ test('a page not ready within 10 s says so over the view, and the message goes o
     // Hold the wasm module back for 12 s: the page cannot be ready before.
     let release;
     const held = new Promise((r) => { release = r; });
-    await page.route('**/puma_lab_bg.wasm', async (route) => {
+    await page.route(/\/puma_lab_bg\.wasm(\?|$)/, async (route) => {
       await held;
       await route.continue();
     });

@@ -1,10 +1,11 @@
 // The page once with WebGPU: Chromium with a window under Xvfb (headless WebGPU frames never reach the
-// canvas, TOOLCHAIN.md) and --enable-unsafe-webgpu; the backend must be webgpu and the arm drawn.
+// canvas, TOOLCHAIN.md) and --enable-unsafe-webgpu; the page must download the WebGPU module alone, say so,
+// and draw the arm; with an adapter that gives no device it falls back to the WebGL2 module and says why.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import { labSuite, withLab, screenshot, litFraction, pixel } from './harness.mjs';
+import { labSuite, screenshot, litFraction, pixel } from './harness.mjs';
 
 
 /** Starts Xvfb on the first free display from :91 and resolves once its socket exists. */
@@ -33,10 +34,31 @@ const suite = labSuite(
   },
 );
 
-test('with WebGPU available the page uses it and draws the arm', async () => {
-  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+/** The module files (under pkg/, without the query) the page requests from now on. */
+function moduleRequests(page) {
+  const seen = [];
+  page.on('request', (request) => {
+    const { pathname } = new URL(request.url());
+    if (/\/pkg\/.*puma_lab(_bg\.wasm|\.js)$/.test(pathname)) seen.push(pathname.replace(/^.*\/pkg\//, ''));
+  });
+  return seen;
+}
+
+test('with WebGPU available the page downloads the WebGPU module alone, says so and draws the arm', async () => {
+  const page = await suite.browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(String(error)));
+  page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  const requested = moduleRequests(page);
+  try {
+    await page.goto(suite.server.url);
+    await page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 60_000 });
     const backend = await page.evaluate(() => window.labView.backend);
     assert.equal(backend, 'webgpu', `expected the WebGPU backend, got ${backend}`);
+    assert.equal(await page.evaluate(() => window.labView.module), 'webgpu');
+    assert.equal(await page.evaluate(() => window.labView.fallback), null);
+    assert.equal(await page.textContent('#status'), 'Rendering with WebGPU');
+    assert.deepEqual(requested.sort(), ['webgpu/puma_lab.js', 'webgpu/puma_lab_bg.wasm'], requested.join(', '));
     await page.waitForTimeout(500);
     const png = await screenshot(page, 'page-webgpu');
     const box = await page.locator('#view').boundingBox();
@@ -49,7 +71,43 @@ test('with WebGPU available the page uses it and draws the arm', async () => {
     const [r, g, b] = pixel(png, box.x + 8, box.y + 8);
     assert.ok(Math.abs(r - 34) <= 8 && Math.abs(g - 37) <= 8 && Math.abs(b - 45) <= 8, `WebGPU background ${[r, g, b]}, WebGL2 draws (34, 37, 45)`);
     assert.deepEqual(errors.filter((e) => !/powerPreference/.test(e)), [], `page errors: ${errors.join('\n')}`);
-  });
+  } finally {
+    await page.close();
+  }
+});
+
+test('an adapter that gives no device: the page falls back to the WebGL2 module, says so and draws', async () => {
+  const page = await suite.browser.newPage({ viewport: { width: 1280, height: 800 } });
+  try {
+    await page.addInitScript(() => {
+      if (window.GPUAdapter) GPUAdapter.prototype.requestDevice = async () => { throw new Error('no device for this test'); };
+    });
+    const requested = moduleRequests(page);
+    await page.goto(suite.server.url);
+    await page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 60_000 });
+    const view = await page.evaluate(() => ({ module: window.labView.module, backend: window.labView.backend, fallback: window.labView.fallback }));
+    assert.equal(view.module, 'webgl2');
+    assert.equal(view.backend, 'webgl2');
+    assert.match(view.fallback ?? '', /^the WebGPU module could not open the GPU \([^\n]*no device for this test[^\n]*\); the WebGL2 module was loaded instead$/);
+    assert.equal(await page.textContent('#status'), 'Rendering with WebGL2 (the WebGPU module found no GPU device)');
+    assert.deepEqual(requested, ['webgpu/puma_lab.js', 'webgpu/puma_lab_bg.wasm', 'webgl2/puma_lab.js', 'webgl2/puma_lab_bg.wasm']);
+    await page.waitForTimeout(500);
+    const png = await screenshot(page, 'page-webgpu-fallback');
+    const box = await page.locator('#view').boundingBox();
+    const points = await page.evaluate(() => window.labView.view.linkPoints());
+    for (const i of [0, 3, 5]) {
+      const fraction = litFraction(png, points[i][0] + box.x, points[i][1] + box.y, 2);
+      assert.ok(fraction >= 0.6, `link ${i} after the fallback: ${(fraction * 100).toFixed(0)} % lit`);
+    }
+    // The view on the fresh canvas takes input: a wheel zooms (the camera moves, the links' projections change).
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, -400);
+    await page.waitForTimeout(200);
+    const after = await page.evaluate(() => window.labView.view.linkPoints());
+    assert.notDeepEqual(after, points, 'the fallback canvas reacts to the wheel');
+  } finally {
+    await page.close();
+  }
 });
 
 test('a lost WebGPU device stops the page with a message over the view and "Stopped" in the status line', async () => {

@@ -4,7 +4,12 @@
 // on the live arm. "Download report" writes one self-contained HTML file (card, plots as images, settings,
 // code, notes); "CSV of this run" the live plots' series. Every text from the code or the report is set as
 // text, never as HTML.
-import { Lab, gradeAssignment, gradingCriteria, gradingScenarioNames } from '../pkg/puma_lab.js';
+import { labModule } from '../loader.js';
+
+// The page's own module (web/loader.js picks WebGPU or WebGL2), so that the page holds one: bound once
+// main.js has loaded it, before the page is ready and this section mounts.
+let Lab, gradeAssignment, gradingCriteria, gradingScenarioNames;
+const loaded = labModule().then((module) => ({ Lab, gradeAssignment, gradingCriteria, gradingScenarioNames } = module));
 
 /** A scenario that has not answered after this long is cut off (code that never returns) [ms]; tests
  *  may shorten it with `window.labGrade.setScenarioLimit(ms)`. */
@@ -333,7 +338,8 @@ function mount() {
   (document.getElementById('code-tab') ?? document.getElementById('panel')).append(section);
 }
 
-function whenReady() {
+async function whenReady() {
+  await loaded;
   if (document.body.dataset.ready === '1') {
     mount();
     return;

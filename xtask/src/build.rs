@@ -1,38 +1,85 @@
-//! `cargo xtask build`: the release wasm module, wasm-bindgen's JS glue and wasm-opt, and the code editor's
-//! bundle (esbuild), into web/pkg/.
+//! `cargo xtask build`: the three release wasm modules (the page over WebGPU, the page over WebGL2, the
+//! JavaScript API alone), wasm-bindgen's JS glue and wasm-opt for each, the code editor's bundle (esbuild),
+//! precompressed copies for the server, and the loader's table of versioned module URLs, into web/pkg/.
 
 use crate::root;
 use crate::setup::{self, run};
-use flate2::Compression;
-use flate2::write::GzEncoder;
-use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::Instant;
 
-fn gzip_len(bytes: &[u8]) -> usize {
-    let mut encoder = GzEncoder::new(Vec::new(), Compression::best());
-    encoder.write_all(bytes).expect("writing to memory");
-    encoder.finish().expect("writing to memory").len()
+/// One module the build produces.
+struct Module {
+    /// The name the loader and the size line use.
+    name: &'static str,
+    /// The crate feature that selects the renderer (`crate/web/Cargo.toml`); none for the API alone.
+    feature: Option<&'static str>,
+    /// Where it goes, under web/pkg/.
+    dir: &'static str,
+    /// Its download budget: wasm + JS glue, gzip [KiB].
+    budget_kib: f64,
+    /// The cargo profile (Cargo.toml): `page` optimises everything for size, `api` the physics for speed.
+    profile: &'static str,
+    /// The wasm-opt level, chosen by measured size and speed (README, "Download size").
+    opt_level: &'static str,
 }
 
-fn size_of(path: &Path) -> Result<(usize, usize), String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok((bytes.len(), gzip_len(&bytes)))
+/// The page's modules first, then the one Node, the grader and the Workers load from web/pkg/ itself
+/// (`spec/js-api.md`).
+const MODULES: [Module; 3] = [
+    Module {
+        name: "webgpu",
+        feature: Some("render-webgpu"),
+        dir: "webgpu",
+        budget_kib: 250.0,
+        profile: "page",
+        opt_level: "-Oz",
+    },
+    Module {
+        name: "webgl2",
+        feature: Some("render-webgl2"),
+        dir: "webgl2",
+        budget_kib: 1000.0,
+        profile: "page",
+        opt_level: "-Oz",
+    },
+    Module { name: "api", feature: None, dir: "", budget_kib: 120.0, profile: "api", opt_level: "-Oz" },
+];
+
+/// FNV-1a, 64 bits: the content hash of a served file. `cargo xtask serve` computes the same one for its
+/// ETag and for deciding that a `?v=` URL names the file's current content (and so may be cached for good).
+pub fn content_hash(bytes: &[u8]) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for &byte in bytes {
+        hash = (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{hash:016x}")
 }
 
-/// Runs `wasm-opt -O3` on `wasm` in place, unless its bytes are those of the last run, whose output is
-/// kept in `cache` (wasm-opt takes about a minute here; an unchanged module need not wait for it).
-fn optimise(wasm_opt: &Path, features: &[&str], wasm: &Path, cache: &Path) -> Result<(), String> {
-    let io = |path: &Path, e: std::io::Error| format!("{}: {e}", path.display());
+fn io(path: &Path, e: std::io::Error) -> String {
+    format!("{}: {e}", path.display())
+}
+
+/// Runs `wasm-opt` at `level` on `wasm` in place, unless its bytes are those of the last run at that level,
+/// whose output is kept in `cache` (wasm-opt takes up to a minute here; an unchanged module need not wait
+/// for it).
+fn optimise(
+    wasm_opt: &Path,
+    level: &str,
+    features: &[&str],
+    wasm: &Path,
+    cache: &Path,
+) -> Result<(), String> {
     let (cached_input, cached_output) = (cache.join("input.wasm"), cache.join("output.wasm"));
     let input = std::fs::read(wasm).map_err(|e| io(wasm, e))?;
     if std::fs::read(&cached_input).is_ok_and(|bytes| bytes == input) && cached_output.is_file() {
-        println!("xtask: wasm-opt skipped: the module is unchanged since the last build");
+        println!("xtask: wasm-opt skipped: {} is unchanged since the last build", wasm.display());
         std::fs::copy(&cached_output, wasm).map_err(|e| io(wasm, e))?;
         return Ok(());
     }
-    println!("xtask: optimising with wasm-opt -O3 (binaryen from npm)");
-    run(Command::new(wasm_opt).arg("-O3").args(features).arg(wasm).arg("-o").arg(wasm))?;
+    let started = Instant::now();
+    run(Command::new(wasm_opt).arg(level).args(features).arg(wasm).arg("-o").arg(wasm))?;
+    println!("xtask: wasm-opt {level}: {:.1} s", started.elapsed().as_secs_f64());
     std::fs::create_dir_all(cache).map_err(|e| io(cache, e))?;
     // The output first: a cached input is only ever beside the output it produced.
     let _ = std::fs::remove_file(&cached_input);
@@ -56,24 +103,113 @@ fn bundle_editor(root: &Path, pkg: &Path) -> Result<(), String> {
         .current_dir(root))
 }
 
-/// Builds web/pkg/ and prints its size.
-pub fn build() -> Result<(), String> {
-    setup::wasm_target()?;
-    setup::wasm_bindgen_cli()?;
-    let wasm_opt = setup::wasm_opt()?;
-    let root = root();
-    println!("xtask: building the crate for wasm32 (release)");
-    run(Command::new("cargo")
-        .args(["build", "--package", "puma-lab", "--lib", "--release", "--target", "wasm32-unknown-unknown"])
-        .current_dir(&root))?;
-    let pkg = root.join("web/pkg");
-    std::fs::create_dir_all(&pkg).map_err(|e| format!("{}: {e}", pkg.display()))?;
-    let input = root.join("target/wasm32-unknown-unknown/release/puma_lab.wasm");
+/// Minifies the JS glue wasm-bindgen wrote into `dir` with esbuild (its comments and long local names are
+/// most of it: about half the glue's gzip size). The exports keep their names.
+fn minify_glue(root: &Path, dir: &Path) -> Result<(), String> {
+    let glue = dir.join("puma_lab.js");
+    run(Command::new(root.join("tests/node_modules/.bin/esbuild"))
+        .arg(&glue)
+        .args(["--minify", "--format=esm", "--target=es2020", "--log-level=warning", "--allow-overwrite"])
+        .arg(format!("--outfile={}", glue.display()))
+        .current_dir(root))
+}
+
+/// Writes `file`.gz and `file`.br beside each file, for the server to send as they are: zlib's gzip at
+/// level 9 and brotli at quality 11, both from Node's zlib (Node is needed anyway; zlib's deflate is about
+/// 1 % smaller than flate2's here). Both are kept by content hash under `cache`, so an unchanged file is not
+/// compressed again (brotli takes seconds on the WebGL2 module).
+fn precompress(files: &[PathBuf], cache: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(cache).map_err(|e| io(cache, e))?;
+    let mut missing = Vec::new();
+    let mut copies = Vec::new();
+    for file in files {
+        let bytes = std::fs::read(file).map_err(|e| io(file, e))?;
+        let key = content_hash(&bytes);
+        for ext in ["gz", "br"] {
+            let cached = cache.join(format!("{key}.{ext}"));
+            if !cached.is_file() {
+                missing.push((file.clone(), cached.clone()));
+            }
+            copies.push((cached, PathBuf::from(format!("{}.{ext}", file.display()))));
+        }
+    }
+    if !missing.is_empty() {
+        let script = "const zlib = require('node:zlib'), fs = require('node:fs');\n\
+            const args = process.argv.slice(1);\n\
+            for (let i = 0; i < args.length; i += 2) {\n\
+              const input = fs.readFileSync(args[i]);\n\
+              const out = args[i + 1].endsWith('.gz')\n\
+                ? zlib.gzipSync(input, { level: 9 })\n\
+                : zlib.brotliCompressSync(input, { params: { [zlib.constants.BROTLI_PARAM_QUALITY]: 11,\n\
+                    [zlib.constants.BROTLI_PARAM_SIZE_HINT]: input.length } });\n\
+              fs.writeFileSync(args[i + 1] + '.part', out);\n\
+              fs.renameSync(args[i + 1] + '.part', args[i + 1]);\n\
+            }\n";
+        let mut node = Command::new("node");
+        node.arg("-e").arg(script);
+        for (file, cached) in &missing {
+            node.arg(file).arg(cached);
+        }
+        let started = Instant::now();
+        run(&mut node)?;
+        println!(
+            "xtask: {} compressed copies (Node's zlib): {:.1} s",
+            missing.len(),
+            started.elapsed().as_secs_f64()
+        );
+    }
+    for (cached, out) in &copies {
+        std::fs::copy(cached, out).map_err(|e| io(out, e))?;
+    }
+    Ok(())
+}
+
+/// Size of one module: raw and gzip bytes of the wasm and of the JS glue.
+struct Size {
+    wasm: usize,
+    wasm_gzip: usize,
+    js: usize,
+    js_gzip: usize,
+}
+
+/// The sizes of `dir`'s module: the gzip ones are those of the .gz copies the server sends.
+fn size(dir: &Path) -> Result<Size, String> {
+    let len = |name: &str| {
+        std::fs::metadata(dir.join(name)).map(|m| m.len() as usize).map_err(|e| io(&dir.join(name), e))
+    };
+    Ok(Size {
+        wasm: len("puma_lab_bg.wasm")?,
+        wasm_gzip: len("puma_lab_bg.wasm.gz")?,
+        js: len("puma_lab.js")?,
+        js_gzip: len("puma_lab.js.gz")?,
+    })
+}
+
+/// Builds one module's crate, runs wasm-bindgen into its folder, and wasm-opt on the result.
+fn build_module(root: &Path, module: &Module, wasm_opt: &Path) -> Result<PathBuf, String> {
+    let started = Instant::now();
+    println!("xtask: building the {} module for wasm32 (profile {})", module.name, module.profile);
+    let mut cargo = Command::new("cargo");
+    cargo
+        .args(["build", "--package", "puma-lab", "--lib", "--target", "wasm32-unknown-unknown", "--profile"])
+        .arg(module.profile)
+        .arg("--no-default-features");
+    if let Some(feature) = module.feature {
+        cargo.args(["--features", feature]);
+    }
+    run(cargo.current_dir(root))?;
+    let out = root.join("web/pkg").join(module.dir);
+    std::fs::create_dir_all(&out).map_err(|e| io(&out, e))?;
+    // Cargo keeps each feature set's artifact apart in target/; this is the one it has just linked.
+    let input = std::env::var_os("CARGO_TARGET_DIR")
+        .map_or_else(|| root.join("target"), PathBuf::from)
+        .join("wasm32-unknown-unknown")
+        .join(module.profile)
+        .join("puma_lab.wasm");
     run(Command::new(setup::cargo_bin().join("wasm-bindgen"))
         .args(["--target", "web", "--out-name", "puma_lab", "--out-dir"])
-        .arg(&pkg)
+        .arg(&out)
         .arg(&input))?;
-    let wasm = pkg.join("puma_lab_bg.wasm");
     // The features Rust 1.95 enables by default for wasm32-unknown-unknown, plus SIMD (.cargo/config.toml);
     // wasm-opt must accept them.
     let features = [
@@ -85,7 +221,27 @@ pub fn build() -> Result<(), String> {
         "--enable-multivalue",
         "--enable-simd",
     ];
-    optimise(&wasm_opt, &features, &wasm, &root.join("target/wasm-opt-cache"))?;
+    let cache = root.join("target/wasm-opt-cache").join(format!("{}{}", module.name, module.opt_level));
+    optimise(wasm_opt, module.opt_level, &features, &out.join("puma_lab_bg.wasm"), &cache)?;
+    minify_glue(root, &out)?;
+    println!("xtask: the {} module: {:.1} s", module.name, started.elapsed().as_secs_f64());
+    Ok(out)
+}
+
+/// Builds web/pkg/ and prints each module's size against its budget.
+pub fn build() -> Result<(), String> {
+    let started = Instant::now();
+    setup::wasm_target()?;
+    setup::wasm_bindgen_cli()?;
+    let wasm_opt = setup::wasm_opt()?;
+    let root = root();
+    let pkg = root.join("web/pkg");
+    std::fs::create_dir_all(&pkg).map_err(|e| io(&pkg, e))?;
+    setup::npm_packages()?;
+    let mut dirs = Vec::new();
+    for module in &MODULES {
+        dirs.push(build_module(&root, module, &wasm_opt)?);
+    }
     // Node loads web/pkg/puma_lab.js as an ES module through this file (`spec/js-api.md`).
     std::fs::write(
         pkg.join("package.json"),
@@ -93,21 +249,63 @@ pub fn build() -> Result<(), String> {
     )
     .map_err(|e| format!("web/pkg/package.json: {e}"))?;
     bundle_editor(&root, &pkg)?;
-    let (wasm, wasm_gzip) = size_of(&pkg.join("puma_lab_bg.wasm"))?;
-    let (js, js_gzip) = size_of(&pkg.join("puma_lab.js"))?;
-    let (editor, editor_gzip) = size_of(&pkg.join("editor.js"))?;
-    let kb = |n: usize| n as f64 / 1000.0;
+    let mut served = vec![pkg.join("editor.js")];
+    for dir in &dirs {
+        served.push(dir.join("puma_lab.js"));
+        served.push(dir.join("puma_lab_bg.wasm"));
+    }
+    precompress(&served, &root.join("target/compress-cache"))?;
+    write_module_table(&pkg, &dirs)?;
+    let kib = |n: usize| n as f64 / 1024.0;
+    for (module, dir) in MODULES.iter().zip(&dirs) {
+        let s = size(dir)?;
+        let total = kib(s.wasm_gzip + s.js_gzip);
+        println!(
+            "xtask: {:<6} web/pkg/{:<8} wasm {:7.1} KiB ({:6.1} KiB gzip), JS {:5.1} KiB ({:4.1} KiB gzip): \
+             {total:6.1} KiB gzip, budget {:.0} KiB{}",
+            module.name,
+            if module.dir.is_empty() { String::new() } else { format!("{}/", module.dir) },
+            kib(s.wasm),
+            kib(s.wasm_gzip),
+            kib(s.js),
+            kib(s.js_gzip),
+            module.budget_kib,
+            if total <= module.budget_kib { "" } else { "  OVER BUDGET" }
+        );
+    }
+    let editor = std::fs::read(pkg.join("editor.js")).map_err(|e| io(&pkg.join("editor.js"), e))?;
+    let editor_gzip =
+        std::fs::metadata(pkg.join("editor.js.gz")).map_err(|e| io(&pkg.join("editor.js.gz"), e))?;
     println!(
-        "xtask: web/pkg/puma_lab_bg.wasm {:.1} kB ({:.1} kB gzip), puma_lab.js {:.1} kB ({:.1} kB gzip); \
-         download {:.1} kB gzip (budget 1000 kB, aim 600 kB); editor.js {:.1} kB ({:.1} kB gzip, loaded after \
-         the first frame)",
-        kb(wasm),
-        kb(wasm_gzip),
-        kb(js),
-        kb(js_gzip),
-        kb(wasm_gzip + js_gzip),
-        kb(editor),
-        kb(editor_gzip)
+        "xtask: editor.js {:.1} KiB ({:.1} KiB gzip, loaded after the first frame); build {:.0} s",
+        kib(editor.len()),
+        kib(editor_gzip.len() as usize),
+        started.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// Writes web/pkg/modules.js: each module's JS glue and wasm URL with its content hash as `?v=`, so that
+/// the server may let browsers keep them for good while the table itself is revalidated on each load.
+fn write_module_table(pkg: &Path, dirs: &[PathBuf]) -> Result<(), String> {
+    let mut text = String::from(
+        "// Written by `cargo xtask build`: each module's files with their content hash, for web/loader.js.\n\
+         export const modules = {\n",
+    );
+    for (module, dir) in MODULES.iter().zip(dirs) {
+        let hash_of = |name: &str| {
+            std::fs::read(dir.join(name))
+                .map(|bytes| content_hash(&bytes))
+                .map_err(|e| io(&dir.join(name), e))
+        };
+        let prefix = if module.dir.is_empty() { String::new() } else { format!("{}/", module.dir) };
+        text.push_str(&format!(
+            "  {}: {{ js: './{prefix}puma_lab.js?v={}', wasm: './{prefix}puma_lab_bg.wasm?v={}' }},\n",
+            module.name,
+            hash_of("puma_lab.js")?,
+            hash_of("puma_lab_bg.wasm")?
+        ));
+    }
+    text.push_str("};\n");
+    std::fs::write(pkg.join("modules.js"), text).map_err(|e| format!("web/pkg/modules.js: {e}"))
 }

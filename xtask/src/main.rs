@@ -24,7 +24,8 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 usage: cargo xtask <command>
 
-  build                 build the wasm module into web/pkg/ (installs what is missing) and print its size
+  build                 build the three wasm modules (WebGPU page, WebGL2 page, API alone) into web/pkg/
+                        (installs what is missing) and print each size against its budget
   serve [--port N]      build, then serve web/ on http://127.0.0.1:N/ (default 8080; 0 picks a free port)
         [--no-build]    serve what web/pkg/ already holds
   test                  every check: fmt, clippy (native + wasm), cargo doc, native tests, the README's

@@ -81,7 +81,9 @@ impl Gpu {
         let info = adapter.get_info();
         // A software rasteriser (SwiftShader, llvmpipe) pays for every sample on the CPU the page runs on.
         let software = info.device_type == wgpu::DeviceType::Cpu
-            || ["swiftshader", "llvmpipe", "software"].iter().any(|n| info.name.to_lowercase().contains(n));
+            || ["swiftshader", "llvmpipe", "software"]
+                .iter()
+                .any(|n| info.name.to_ascii_lowercase().contains(n));
         let sample_count = if flags.sample_count_supported(4) && !software { 4 } else { 1 };
         let adapter_name = format!(
             "{} ({:?}{})",
