@@ -32,7 +32,7 @@ const MODULES: [Module; 3] = [
         feature: Some("render-webgpu"),
         dir: "webgpu",
         budget_kib: 250.0,
-        profile: "page",
+        profile: "page-webgpu",
         opt_level: "-Oz",
     },
     Module {
