@@ -16,7 +16,7 @@ struct Module {
     feature: Option<&'static str>,
     /// Where it goes, under web/pkg/.
     dir: &'static str,
-    /// Its download budget: wasm + JS glue, gzip [KiB].
+    /// Its download budget, wasm + JS glue gzip, in KiB.
     budget_kib: f64,
     /// The cargo profile (Cargo.toml): `page` optimises everything for size, `api` the physics for speed.
     profile: &'static str,
