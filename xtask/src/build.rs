@@ -18,7 +18,7 @@ struct Module {
     dir: &'static str,
     /// Its download budget, wasm + JS glue gzip, in KiB.
     budget_kib: f64,
-    /// The cargo profile (Cargo.toml): `page` optimises everything for size, `api` the physics for speed.
+    /// The cargo profile (Cargo.toml): each module has its own (a cdylib's file carries no feature hash).
     profile: &'static str,
     /// The wasm-opt level, chosen by measured size and speed (README, "Download size").
     opt_level: &'static str,
