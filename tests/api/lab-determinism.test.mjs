@@ -1,5 +1,7 @@
 // The same calls give the same trajectory natively and in wasm (to 1e-9 over 5 s): the native side is
-// `cargo run --example trajectory`, which makes exactly these calls.
+// `cargo run --example trajectory`, which makes exactly these calls. It runs in the test profile, which
+// `cargo test` has already built it in (the dev profile would compile the core and its dependencies again,
+// unoptimised: 18 s here against 1 s); floating point gives the same numbers in every profile.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -24,7 +26,7 @@ function wasmRun(mode) {
 }
 
 test('native and wasm trajectories agree to 1e-9 over 5 s', { timeout: 600_000 }, () => {
-  const out = execFileSync('cargo', ['run', '--quiet', '--package', 'puma-core', '--example', 'trajectory'],
+  const out = execFileSync('cargo', ['run', '--quiet', '--profile', 'test', '--package', 'puma-core', '--example', 'trajectory'],
     { cwd: root, encoding: 'utf8', maxBuffer: 1 << 24 });
   const native = JSON.parse(out);
   for (const mode of ['goto', 'track', 'jgoto']) {
