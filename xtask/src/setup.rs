@@ -1,12 +1,37 @@
 //! Installing what a fresh machine lacks, each step only when it is missing.
 
 use crate::root;
+use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Runs a command to completion with inherited output; an error names it.
+thread_local! {
+    /// Where [`run`] sends its commands' output on this thread (set by [`logged`]); None: the terminal.
+    static LOG: RefCell<Option<PathBuf>> = const { RefCell::new(None) };
+}
+
+/// Runs `install` with the output of every command it runs through [`run`] appended to `log` instead of
+/// the terminal, so that an install in a background thread does not interleave with a check's output.
+pub fn logged<T>(log: &Path, install: impl FnOnce() -> T) -> T {
+    LOG.with_borrow_mut(|l| *l = Some(log.to_path_buf()));
+    let result = install();
+    LOG.with_borrow_mut(|l| *l = None);
+    result
+}
+
+/// Runs a command to completion with inherited output (or into this thread's [`logged`] file); an error
+/// names it.
 pub fn run(cmd: &mut Command) -> Result<(), String> {
     let shown = format!("{cmd:?}");
+    if let Some(log) = LOG.with_borrow(Clone::clone) {
+        let file = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&log)
+            .map_err(|e| format!("{}: {e}", log.display()))?;
+        let copy = file.try_clone().map_err(|e| format!("{}: {e}", log.display()))?;
+        cmd.stdout(copy).stderr(file);
+    }
     let status = cmd.status().map_err(|e| format!("cannot start {shown}: {e}"))?;
     if status.success() { Ok(()) } else { Err(format!("{shown} failed with {status}")) }
 }
@@ -68,9 +93,22 @@ pub fn wasm_bindgen_cli() -> Result<(), String> {
     if have.split_whitespace().nth(1) == Some(version.as_str()) && runner.exists() {
         return Ok(());
     }
-    println!("xtask: installing wasm-bindgen-cli {version} (several minutes on a fresh machine)");
+    println!("xtask: installing wasm-bindgen-cli {version} (a few minutes on a fresh machine)");
     // No --locked: the CLI's own lock file pins a webpki-roots that this registry does not have.
-    run(Command::new("cargo").args(["install", "wasm-bindgen-cli", "--version", &version, "--force"]))
+    // Only the two programs the project runs, and no TLS (rustls and ring are the dearest dependencies
+    // to compile; the test runner only talks to Node): about half the compile of a plain install.
+    run(Command::new("cargo").args([
+        "install",
+        "wasm-bindgen-cli",
+        "--version",
+        &version,
+        "--force",
+        "--no-default-features",
+        "--bin",
+        "wasm-bindgen",
+        "--bin",
+        "wasm-bindgen-test-runner",
+    ]))
 }
 
 /// The npm packages of tests/ (playwright-core, pngjs, binaryen, and CodeMirror with esbuild for the code
@@ -154,4 +192,23 @@ pub fn chromium() -> Result<(), String> {
     let mut args = vec!["install", "-y"];
     args.extend(missing);
     apt(&args)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn logged_sends_both_streams_to_the_file_and_only_on_its_thread() {
+        let log = std::env::temp_dir().join(format!("xtask-logged-{}.log", std::process::id()));
+        let _ = std::fs::remove_file(&log);
+        let script = "echo to-stdout; echo to-stderr >&2";
+        logged(&log, || run(Command::new("sh").args(["-c", script]))).expect("sh runs");
+        let failed = logged(&log, || run(Command::new("sh").args(["-c", "exit 3"])));
+        assert!(failed.is_err_and(|e| e.contains("exit status: 3")), "a failure is still reported");
+        let text = std::fs::read_to_string(&log).expect("the log was written");
+        assert!(text.contains("to-stdout") && text.contains("to-stderr"), "{text:?}");
+        assert!(LOG.with_borrow(Option::is_none), "the thread's output goes back to the terminal");
+        let _ = std::fs::remove_file(&log);
+    }
 }

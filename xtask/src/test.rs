@@ -3,7 +3,9 @@
 use crate::root;
 use crate::setup;
 use std::io::{BufRead, BufReader};
+use std::path::PathBuf;
 use std::process::{Command, Stdio};
+use std::thread::JoinHandle;
 use std::time::Instant;
 
 /// How a step's output is counted.
@@ -97,7 +99,7 @@ fn node_tests(folder: &str) -> Command {
     cmd
 }
 
-/// What a step needs installed; each is installed right before the first step that needs it.
+/// What a step needs installed; the installs start together at the beginning ([`Installs`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Need {
     /// The wasm32-unknown-unknown target.
@@ -111,6 +113,17 @@ enum Need {
 }
 
 impl Need {
+    const ALL: [Need; 4] = [Need::WasmTarget, Need::WasmBindgen, Need::Npm, Need::Browser];
+
+    fn name(self) -> &'static str {
+        match self {
+            Need::WasmTarget => "wasm-target",
+            Need::WasmBindgen => "wasm-bindgen-cli",
+            Need::Npm => "npm",
+            Need::Browser => "browser",
+        }
+    }
+
     fn install(self) -> Result<(), String> {
         match self {
             Need::WasmTarget => setup::wasm_target(),
@@ -206,28 +219,79 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
     ]
 }
 
-/// Runs every check in order, installing what each needs right before it, and stops at the first failure.
+/// One install in its thread: what it installs, its log, and the thread.
+type Install = (Need, PathBuf, JoinHandle<Result<(), String>>);
+
+/// The installs, all started at once in background threads (each a no-op when its tool is there), so that
+/// downloading npm packages and Chromium and compiling wasm-bindgen-cli overlap the first checks; a check
+/// waits only for what it needs. Each install's output goes to `target/xtask-setup/NAME.log`.
+struct Installs {
+    running: Vec<Install>,
+    done: Vec<Need>,
+}
+
+impl Installs {
+    fn start() -> Self {
+        let dir = root().join("target/xtask-setup");
+        let _ = std::fs::create_dir_all(&dir);
+        let running = Need::ALL
+            .into_iter()
+            .map(|need| {
+                let log = dir.join(format!("{}.log", need.name()));
+                let _ = std::fs::remove_file(&log);
+                let path = log.clone();
+                (need, log, std::thread::spawn(move || setup::logged(&path, || need.install())))
+            })
+            .collect();
+        Self { running, done: Vec::new() }
+    }
+
+    /// Waits for the install of `need`; an error ends with the last lines of its log.
+    fn wait(&mut self, need: Need) -> Result<(), String> {
+        if self.done.contains(&need) {
+            return Ok(());
+        }
+        let Some(at) = self.running.iter().position(|(n, _, _)| *n == need) else {
+            return Ok(());
+        };
+        let (_, log, handle) = self.running.swap_remove(at);
+        let result = handle.join().unwrap_or_else(|_| Err(format!("the {} install panicked", need.name())));
+        match result {
+            Ok(()) => {
+                self.done.push(need);
+                Ok(())
+            }
+            Err(error) => {
+                let text = std::fs::read_to_string(&log).unwrap_or_default();
+                let lines: Vec<&str> = text.lines().collect();
+                let tail = lines[lines.len().saturating_sub(20)..].join("\n");
+                Err(format!("{error}\n(the last lines of {}:)\n{tail}", log.display()))
+            }
+        }
+    }
+
+    /// Waits for the installs still running, so that none is cut off half-way when xtask exits.
+    fn finish(self) {
+        if self.running.iter().any(|(_, _, handle)| !handle.is_finished()) {
+            println!(
+                "xtask: waiting for the installs started in the background (their logs: target/xtask-setup/)"
+            );
+        }
+        for (_, _, handle) in self.running {
+            let _ = handle.join();
+        }
+    }
+}
+
+/// Runs every check in order, each once what it needs is installed, and stops at the first failure.
 pub fn command() -> Result<(), String> {
     let started = Instant::now();
     let xtask = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut total = Tally::default();
-    let mut installed: Vec<Need> = Vec::new();
+    let mut installs = Installs::start();
     let mut failed_step = None;
     for mut s in steps(&xtask) {
-        let mut setup_error = None;
-        for &need in s.needs {
-            if installed.contains(&need) {
-                continue;
-            }
-            match need.install() {
-                Ok(()) => installed.push(need),
-                Err(error) => {
-                    setup_error = Some(error);
-                    break;
-                }
-            }
-        }
-        if let Some(error) = setup_error {
+        if let Some(error) = s.needs.iter().find_map(|&need| installs.wait(need).err()) {
             println!("\n==> {}\nxtask: cannot prepare it: {error}", s.name);
             total.failed += 1;
             failed_step = Some(s.name);
@@ -238,6 +302,7 @@ pub fn command() -> Result<(), String> {
             break;
         }
     }
+    installs.finish();
     println!("\nxtask test: {:.0} s in all", started.elapsed().as_secs_f64());
     if let Some(name) = failed_step {
         println!("xtask test: stopped at the first failure: {name}");
