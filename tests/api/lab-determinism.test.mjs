@@ -1,7 +1,8 @@
-// The same calls give the same trajectory natively and in wasm (to 1e-9 over 5 s): the native side is
-// `cargo run --example trajectory`, which makes exactly these calls. It runs in the test profile, which
-// `cargo test` has already built it in (the dev profile would compile the core and its dependencies again,
-// unoptimised: 18 s here against 1 s); floating point gives the same numbers in every profile.
+// The same calls give the same trajectory natively and in wasm (to 1e-9 over 5 s): the native side is the
+// example `trajectory`, which makes exactly these calls. It is built in the test profile with the whole
+// workspace selected, the build `cargo test --workspace` has already made (`cargo run -p puma-core` would
+// resolve features differently and compile nalgebra and the core again; the dev profile runs it unoptimised:
+// 18 s here against 1 s); floating point gives the same numbers in every profile.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -26,8 +27,12 @@ function wasmRun(mode) {
 }
 
 test('native and wasm trajectories agree to 1e-9 over 5 s', { timeout: 600_000 }, () => {
-  const out = execFileSync('cargo', ['run', '--quiet', '--profile', 'test', '--package', 'puma-core', '--example', 'trajectory'],
-    { cwd: root, encoding: 'utf8', maxBuffer: 1 << 24 });
+  const built = execFileSync('cargo', ['build', '--quiet', '--profile', 'test', '--workspace', '--example', 'trajectory',
+    '--message-format=json'], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 24 });
+  const artifact = built.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l))
+    .find((m) => m.reason === 'compiler-artifact' && m.target?.name === 'trajectory' && m.executable);
+  assert.ok(artifact, 'cargo named the trajectory example\'s executable');
+  const out = execFileSync(artifact.executable, [], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 24 });
   const native = JSON.parse(out);
   for (const mode of ['goto', 'track', 'jgoto']) {
     const wasm = wasmRun(mode);

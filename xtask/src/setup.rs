@@ -95,8 +95,8 @@ pub fn wasm_bindgen_cli() -> Result<(), String> {
     }
     println!("xtask: installing wasm-bindgen-cli {version} (a few minutes on a fresh machine)");
     // No --locked: the CLI's own lock file pins a webpki-roots that this registry does not have.
-    // Only the two programs the project runs, and no TLS (rustls and ring are the dearest dependencies
-    // to compile; the test runner only talks to Node): about half the compile of a plain install.
+    // Only the two programs the project runs, and no TLS (rustls and ring, which only a WebDriver over
+    // https would need; the tests run in Node): 4.4 min of CPU instead of 5.5 for a plain install, cold here.
     run(Command::new("cargo").args([
         "install",
         "wasm-bindgen-cli",
