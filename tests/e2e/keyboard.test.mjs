@@ -34,10 +34,12 @@ test('shortcuts pause, step, reset, switch modes and load scenarios; not while t
     const loaded = await page.evaluate(() => window.lab.state());
     assert.equal(loaded.preset, second.name, `key 2 loads ${second.name}`);
     assert.ok(loaded.time < 1, `from its start (t = ${loaded.time} s)`);
-    await page.waitForTimeout(300);
+    await page.waitForFunction(() => window.lab.state().time > 0.3);
     await page.keyboard.press('r');
-    await frames(page);
-    assert.ok((await time(page)) < 0.5, 'R resets'); // (two frames of at most 0.1 s each since)
+    // Back under 0.3 s: the first frame after the key resets to 0 and steps at most 0.1 s. (Waiting for it
+    // rather than reading the time once, which a loaded machine delays by several 0.1 s frames.)
+    await page.waitForFunction(() => window.lab.state().time < 0.3, null, { timeout: 5000 })
+      .catch(() => assert.fail('R resets'));
     // Typing in a field does not trigger shortcuts.
     await page.keyboard.press('f');
     await frames(page);
