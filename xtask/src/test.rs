@@ -148,7 +148,8 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
     let mut doc = cargo(&["doc", "--workspace", "--no-deps"]);
     doc.env("RUSTDOCFLAGS", "-D warnings");
     // The page and the renderer exist only on wasm32: document the web crate there too.
-    let mut doc_wasm = cargo(&["doc", "-p", "puma-lab", "--no-deps", "--target", "wasm32-unknown-unknown"]);
+    let mut doc_wasm = cargo(&["doc", "-p", "puma-lab", "--no-deps", "--target", wasm]);
+    doc_wasm.args(["--no-default-features", "--features", "render-webgpu"]);
     doc_wasm.env("RUSTDOCFLAGS", "-D warnings");
     let mut scenarios = Command::new(xtask);
     scenarios.args(["scenarios", "--check"]);
@@ -165,8 +166,10 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
             &[],
             cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
         ),
+        // The page is linted over WebGPU: the renderer's code is the same for both backends (nothing of
+        // ours is cfg'd on them), and checking wgpu-core, wgpu-hal and naga for WebGL2 took minutes cold.
         step(
-            "clippy (wasm32)",
+            "clippy (wasm32, the page over WebGPU)",
             Counts::Check,
             &[Need::WasmTarget],
             cargo(&[
@@ -178,6 +181,26 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
                 "--all-targets",
                 "--target",
                 wasm,
+                "--no-default-features",
+                "--features",
+                "puma-lab/render-webgpu",
+                "--",
+                "-D",
+                "warnings",
+            ]),
+        ),
+        step(
+            "clippy (wasm32, the renderer-free API module)",
+            Counts::Check,
+            &[Need::WasmTarget],
+            cargo(&[
+                "clippy",
+                "-p",
+                "puma-lab",
+                "--lib",
+                "--target",
+                wasm,
+                "--no-default-features",
                 "--",
                 "-D",
                 "warnings",
