@@ -75,6 +75,8 @@ pub struct Lab {
     handler: Option<Box<dyn CustomHandler>>,
     /// The algorithms of the tick's model and singular law (the closed forms unless a benchmark asks).
     algorithms: Algorithms,
+    /// The lab's own solution, kept across ticks for the goal's inverse-kinematics solutions.
+    own: LabSolution,
 }
 
 impl Lab {
@@ -102,6 +104,7 @@ impl Lab {
             push: None,
             ticks: 0,
             handler: None,
+            own: LabSolution::default(),
             algorithms: Algorithms::default(),
         };
         lab.reset(None)?;
@@ -274,13 +277,12 @@ impl Lab {
             }
         };
         let detection = Detection { locks, weights };
-        let mut own = LabSolution::default();
+        let goal = match self.mode {
+            Mode::NHold | Mode::Hold => &self.hold_pose,
+            _ => &self.goal,
+        };
         let handler: &mut dyn SingularityHandler = match self.handler.as_deref_mut() {
             Some(custom) => {
-                let goal = match self.mode {
-                    Mode::NHold | Mode::Hold => &self.hold_pose,
-                    _ => &self.goal,
-                };
                 custom.begin_tick(&TickContext {
                     time: self.state.time,
                     tick: self.ticks,
@@ -289,7 +291,10 @@ impl Lab {
                 });
                 custom
             }
-            None => &mut own,
+            None => {
+                self.own.begin_tick(goal);
+                &mut self.own
+            }
         };
         let tau_commanded = match command(self.mode, &d, target, &Gains::from(&settings), &detection, handler)
         {

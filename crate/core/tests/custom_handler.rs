@@ -1,6 +1,7 @@
 //! A lab runs a custom handler (the hook student code plugs into) through the same code path as its own
-//! solution: one that delegates to `LabSolution` reproduces the lab bit for bit, it is told each tick,
-//! `reset` and clones keep it, and a failing function stops the lab with the last good state kept.
+//! solution: one that delegates to `LabSolution` (telling it each tick's goal) reproduces the lab bit for
+//! bit, it is told each tick, `reset` and clones keep it, and a failing function stops the lab with the
+//! last good state kept.
 
 mod common;
 
@@ -46,7 +47,7 @@ impl SingularityHandler for Delegate {
 
 impl CustomHandler for Delegate {
     fn begin_tick(&mut self, context: &TickContext<'_>) {
-        self.own = LabSolution::default();
+        self.own.begin_tick(context.goal);
         self.ticks_seen.push(context.tick);
     }
 

@@ -78,8 +78,8 @@ impl SingularityHandler for Switching {
 }
 
 impl CustomHandler for Switching {
-    fn begin_tick(&mut self, _: &TickContext<'_>) {
-        self.own = LabSolution::default();
+    fn begin_tick(&mut self, context: &TickContext<'_>) {
+        self.own.begin_tick(context.goal);
     }
 
     fn clone_box(&self) -> Box<dyn CustomHandler> {

@@ -9,8 +9,8 @@ use common::{Rng, dual_test, max_abs};
 use core::f64::consts::{PI, TAU};
 use puma_core::math::Mat3;
 use puma_core::model::inverse_kinematics::{
-    SHOULDER_OFFSET, arm_solutions, elbow_angles, nearest, nearest_position, shoulder_angle, solutions,
-    waist_angles, wrist_solutions,
+    SHOULDER_OFFSET, SolutionCache, arm_solutions, elbow_angles, nearest, nearest_position, shoulder_angle,
+    solutions, waist_angles, wrist_solutions,
 };
 use puma_core::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
 use puma_core::{Joints, Kinematics, SingularityFunctions, Vec3};
@@ -313,4 +313,39 @@ fn nearest_is_exactly_the_nearest_of_all_solutions() {
         assert_eq!(found, expected.map(|(_, s)| s), "nearest from {q:?} to the pose of {goal:?}");
     }
     assert!(pruned_branches_exist, "no goal had more than one arm branch: the test checks nothing");
+}
+
+/// `SolutionCache` keeps a goal's solutions while the goal is unchanged: from each of many configurations
+/// (the ticks of a run toward one goal, the q4 among them varying at the wrist lock, where it is not
+/// kept) it returns exactly, bit for bit, what `nearest` returns, and a goal changed in its last bit is
+/// solved again.
+#[dual_test]
+fn solution_cache_gives_exactly_nearest() {
+    let mut rng = Rng::new(1617);
+    let mut cache = SolutionCache::default();
+    for sample in 0..300 {
+        let mut goal = rng.q();
+        if sample % 5 == 0 {
+            goal[4] = 0.0; // the wrist lock: the solutions depend on q4
+        }
+        let (p, r) = pose(&goal);
+        // The same goal but for one bit, then the goal itself: each must be solved afresh.
+        let mut p_next = p;
+        p_next.x = f64::from_bits(p.x.to_bits() ^ 1);
+        for p in [p, p_next, p] {
+            for tick in 0..8 {
+                let q = if tick % 2 == 0 { goal + rng.joints(0.3) } else { rng.q() };
+                assert_eq!(
+                    cache.nearest(&q, &p, &r),
+                    nearest(&q, &p, &r),
+                    "from {q:?} to the pose of {goal:?} at {p:?}"
+                );
+            }
+        }
+    }
+    // An unreachable goal gives none, kept or not.
+    let far = Vec3::new(5.0, 0.0, 0.0);
+    for _ in 0..2 {
+        assert!(cache.nearest(&rng.q(), &far, &Mat3::identity()).is_none());
+    }
 }

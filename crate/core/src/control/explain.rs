@@ -100,8 +100,8 @@ impl SingularityHandler for Recorder {
 }
 
 impl CustomHandler for Recorder {
-    fn begin_tick(&mut self, _context: &TickContext<'_>) {
-        self.own = LabSolution::default();
+    fn begin_tick(&mut self, context: &TickContext<'_>) {
+        self.own.begin_tick(context.goal);
     }
 
     fn clone_box(&self) -> Box<dyn CustomHandler> {

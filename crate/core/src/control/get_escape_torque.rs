@@ -2,11 +2,12 @@
 //! own configuration, where the goal's component along each singular direction is reached. The caller
 //! projects it into the null space of the task (OpDynamics), so it never disturbs the n′ directions.
 
+use super::Pose;
 use super::detection::Locks;
 use super::gains::JointGains;
 use super::laws::joint_velocity_saturated;
 use crate::math::{Joints, Mat3, Vec3};
-use crate::model::inverse_kinematics::nearest;
+use crate::model::inverse_kinematics::{SolutionCache, nearest};
 use crate::model::kinematics::Kinematics;
 use crate::model::puma560::{A2, A3, D4, Q_MAX, Q_MIN, elbow_straight_angle};
 use crate::model::singularity_functions::SingularDirections;
@@ -134,6 +135,20 @@ pub fn goal_configuration(kin: &Kinematics, q: &Joints, dx: &Vector6<f64>) -> Op
     let (p, r) = goal_of(kin, dx);
     let q1 = kin.sin_q[0].atan2(kin.cos_q[0]);
     nearest(q, &nearest_reachable(&p, q1, WORKSPACE_MARGIN), &r)
+}
+
+/// `goal_configuration` for the goal pose `goal` itself (the pose `dx` points to, without the rounding of
+/// going through the current pose and back), with the goal's solutions kept in `cache` while the goal
+/// stays the same: per tick only the nearest is picked.
+pub fn goal_configuration_of(
+    kin: &Kinematics,
+    q: &Joints,
+    goal: &Pose,
+    cache: &mut SolutionCache,
+) -> Option<Joints> {
+    let q1 = kin.sin_q[0].atan2(kin.cos_q[0]);
+    let p = nearest_reachable(&goal.position, q1, WORKSPACE_MARGIN);
+    cache.nearest(q, &p, goal.orientation.to_rotation_matrix().matrix())
 }
 
 /// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax.

@@ -5,13 +5,14 @@
 use super::Pose;
 use super::detection::{Detection, Locks};
 use super::gains::Gains;
-use super::get_escape_torque::{get_escape_torque, goal_configuration};
+use super::get_escape_torque::{get_escape_torque, goal_configuration, goal_configuration_of};
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
 use super::laws::op_goto_selected;
 use super::op_dynamics::{
     TaskInertia, blend, op_dynamics_plain, op_dynamics_singular, op_dynamics_singular_shared,
 };
 use crate::math::Joints;
+use crate::model::inverse_kinematics::SolutionCache;
 use crate::model::tick::{Algorithms, Dynamics};
 use crate::settings::Settings;
 use core::any::Any;
@@ -162,12 +163,27 @@ fn singular_law<H: SingularityHandler + ?Sized>(
 /// - On, blend on (the default): the laws of every subset of locks, blended by each lock's weight.
 ///
 /// One value serves one tick: it solves for the goal's configuration, and the escape torque toward it,
-/// once, however many laws blend (toward a goal configuration Γ0 does not depend on the locks).
+/// once, however many laws blend (toward a goal configuration Γ0 does not depend on the locks). Told the
+/// goal at the start of each tick (`begin_tick`), it keeps the goal's inverse-kinematics solutions from
+/// tick to tick while the goal stays the same; without it, the goal is the pose the error points to.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LabSolution {
     /// Γ0 toward the goal's own configuration, once solved for this tick; `Some(None)` when no
     /// configuration within the limits reaches the goal (then Γ0 is the per-lock fallback).
     toward_goal: Option<Option<Joints>>,
+    /// The pose the mode steers to at this tick, when told (`begin_tick`).
+    goal: Option<Pose>,
+    /// The goal's solutions, kept across ticks.
+    solutions: SolutionCache,
+}
+
+impl LabSolution {
+    /// Starts a tick that steers to `goal` (`TickContext::goal`): what was solved for the last tick is
+    /// dropped, the goal's kept solutions stay.
+    pub fn begin_tick(&mut self, goal: &Pose) {
+        self.toward_goal = None;
+        self.goal = Some(*goal);
+    }
 }
 
 impl SingularityHandler for LabSolution {
@@ -183,9 +199,13 @@ impl SingularityHandler for LabSolution {
         locks: &Locks,
     ) -> Result<Joints, HandlerError> {
         let (d, dx, gains) = (input.d, input.dx, &input.gains.joint);
+        let (goal, solutions) = (&self.goal, &mut self.solutions);
         let toward_goal = *self.toward_goal.get_or_insert_with(|| {
-            goal_configuration(&d.kin, &d.q, dx)
-                .map(|goal| get_escape_torque(d, dx, locks, gains, Some(&goal)))
+            match goal {
+                Some(goal) => goal_configuration_of(&d.kin, &d.q, goal, solutions),
+                None => goal_configuration(&d.kin, &d.q, dx),
+            }
+            .map(|goal| get_escape_torque(d, dx, locks, gains, Some(&goal)))
         });
         Ok(toward_goal.unwrap_or_else(|| get_escape_torque(d, dx, locks, gains, None)))
     }

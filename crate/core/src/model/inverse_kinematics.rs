@@ -216,10 +216,7 @@ pub fn arm_solutions(p_wrist_in_base: &Vec3) -> ArmSolutions {
 /// into its range or clamped onto it; none when it is not finite) and q6 the rest, one branch.
 pub fn wrist_solutions(q_arm: &[f64; 3], base_from_wrist: &Mat3, q4_at_singularity: f64) -> WristSolutions {
     let mut out = WristSolutions::default();
-    let r03 = Kinematics::arm_rotation(q_arm);
-    let r36 = r03.transpose() * base_from_wrist;
-    let c5 = -r36[(1, 2)];
-    let s5 = r36[(0, 2)].hypot(r36[(2, 2)]);
+    let (r36, c5, s5) = wrist_rotation(q_arm, base_from_wrist);
     if s5 < WRIST_SINGULAR_TOLERANCE && c5 > 0.0 {
         let sum = (-r36[(0, 1)]).atan2(r36[(0, 0)]);
         if q4_at_singularity.is_finite() {
@@ -235,6 +232,19 @@ pub fn wrist_solutions(q_arm: &[f64; 3], base_from_wrist: &Mat3, q4_at_singulari
     push_wrist(&mut out, q4, q5, q6);
     push_wrist(&mut out, q4 + PI, -q5, q6 + PI);
     out
+}
+
+/// R36 = R03ᵀ R06 for the arm at `q_arm`, with c5 and s5 ≥ 0 read from it (see `wrist_solutions`).
+fn wrist_rotation(q_arm: &[f64; 3], base_from_wrist: &Mat3) -> (Mat3, f64, f64) {
+    let r36 = Kinematics::arm_rotation(q_arm).transpose() * base_from_wrist;
+    (r36, -r36[(1, 2)], r36[(0, 2)].hypot(r36[(2, 2)]))
+}
+
+/// Whether the wrist solutions for the arm at `q_arm` fall on the wrist lock, where they depend on the
+/// given q4 (`wrist_solutions`).
+fn wrist_is_singular(q_arm: &[f64; 3], base_from_wrist: &Mat3) -> bool {
+    let (_, c5, s5) = wrist_rotation(q_arm, base_from_wrist);
+    s5 < WRIST_SINGULAR_TOLERANCE && c5 > 0.0
 }
 
 /// Adds (q4, q5, q6) brought into the limits, with q6 + 2π as a second entry where it fits too.
@@ -314,4 +324,45 @@ pub fn nearest_position(q_current: &Joints, p_goal: &Vec3) -> Option<[f64; 3]> {
         }
     }
     best.map(|(_, arm)| arm)
+}
+
+/// The solutions for one goal pose, kept while the goal stays the same, so that finding the nearest from
+/// each new q is a scan of at most 16 configurations instead of a new inverse kinematics.
+///
+/// Keyed by the exact bits of the goal (wrist centre and R06): any change, however small, solves again,
+/// so `nearest` returns exactly what `inverse_kinematics::nearest` returns, bit for bit. A goal on the
+/// wrist lock (where the solutions depend on the current q4) is never kept.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SolutionCache {
+    /// The goal's bits and its solutions (in branch order), `None` for a goal whose solutions depend on
+    /// q4; nothing before the first goal.
+    kept: Option<([u64; 12], Option<JointSolutions>)>,
+}
+
+impl SolutionCache {
+    /// `nearest(q_current, p_goal, r_goal)`, from the kept solutions when the goal is unchanged.
+    pub fn nearest(&mut self, q_current: &Joints, p_goal: &Vec3, r_goal: &Mat3) -> Option<Joints> {
+        let mut key = [0u64; 12];
+        for (k, x) in p_goal.iter().chain(r_goal.iter()).enumerate() {
+            key[k] = x.to_bits();
+        }
+        if self.kept.as_ref().is_none_or(|(kept, _)| *kept != key) {
+            let arms = arm_solutions(p_goal);
+            let depends_on_q4 = arms.iter().any(|arm| wrist_is_singular(arm, r_goal));
+            // Off the wrist lock the given q4 is never read.
+            self.kept = Some((key, (!depends_on_q4).then(|| solutions(p_goal, r_goal, f64::NAN))));
+        }
+        let Some((_, Some(all))) = &self.kept else {
+            return nearest(q_current, p_goal, r_goal);
+        };
+        // The first of the nearest in branch order, as `nearest` picks it.
+        let mut best: Option<(f64, Joints)> = None;
+        for q in all.iter() {
+            let distance = (q - q_current).norm_squared();
+            if best.is_none_or(|(d, _)| distance < d) {
+                best = Some((distance, *q));
+            }
+        }
+        best.map(|(_, q)| q)
+    }
 }

@@ -455,7 +455,7 @@ impl CustomHandler for StudentHandler {
             goal: *context.goal,
             settings: *context.settings,
         });
-        self.own = LabSolution::default();
+        self.own.begin_tick(context.goal);
         self.gv = None;
         self.this_tick = Values::default();
         self.called_this_tick = false;
