@@ -25,7 +25,11 @@ struct Module {
 }
 
 /// The page's modules first, then the one Node, the grader and the Workers load from web/pkg/ itself
-/// (`spec/js-api.md`).
+/// (`spec/js-api.md`). The wasm-opt levels, measured on 2026-12-16 (README, "Download"): for the page
+/// modules `-O1` gives the smallest *gzip* (WebGL2 900 kB against 936 kB at `-Oz`, WebGPU 271 against
+/// 275 kB: `-Oz`'s smaller raw code compresses worse) in a quarter of the time (9 s against 44 s); for the
+/// API module, whose servo tick Node and the benches time, `-Oz` keeps the tick (goto 722 ns against 937
+/// at `-O1`, 705 at `-O3`) at about the same size.
 const MODULES: [Module; 3] = [
     Module {
         name: "webgpu",
@@ -33,7 +37,7 @@ const MODULES: [Module; 3] = [
         dir: "webgpu",
         budget_kib: 250.0,
         profile: "page-webgpu",
-        opt_level: "-Oz",
+        opt_level: "-O1",
     },
     Module {
         name: "webgl2",
@@ -41,7 +45,7 @@ const MODULES: [Module; 3] = [
         dir: "webgl2",
         budget_kib: 1000.0,
         profile: "page",
-        opt_level: "-Oz",
+        opt_level: "-O1",
     },
     Module { name: "api", feature: None, dir: "", budget_kib: 120.0, profile: "api", opt_level: "-Oz" },
 ];
