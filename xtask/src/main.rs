@@ -10,6 +10,7 @@
 mod bench;
 mod build;
 mod doc_units;
+mod generated;
 mod grade;
 mod links;
 mod scenarios;
