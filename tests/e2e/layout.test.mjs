@@ -56,7 +56,13 @@ test('the tabs are a tab list: roles, arrow keys, Home and End, one panel shown,
     assert.deepEqual(await shown(), ['run']);
     await page.bringToFront();
     await page.click('[data-tab="settings"]');
+    // A click sent in the frame right after the switch to Settings (faster than any person) landed on the
+    // body instead of the Run tab in 3 of 10 tries (the cause not found; a layout shift is suspected), so
+    // the panel is let settle for two frames first.
+    await page.waitForSelector('[data-tabpanel="settings"]:not([hidden])');
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
     await page.click('[data-tab="run"]');
+    await page.waitForSelector('[data-tabpanel="run"]:not([hidden])');
     await page.waitForFunction(() => document.activeElement?.id === 'tab-run');
     await page.keyboard.press('ArrowRight');
     await page.waitForSelector('[data-tabpanel="settings"]:not([hidden])');
