@@ -4,6 +4,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import assert from 'node:assert/strict';
 import { before, after } from 'node:test';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
@@ -117,6 +118,30 @@ export function litFraction(png, x, y, half = 3) {
     }
   }
   return all ? lit / all : 0;
+}
+
+/** The module files a page requests from now on (wasm and JS under pkg/, as paths under pkg/ without the
+ *  query), in the order requested. */
+export function moduleRequests(page) {
+  const seen = [];
+  page.on('request', (request) => {
+    const { pathname } = new URL(request.url());
+    if (/\/pkg\/.*puma_lab(_bg\.wasm|\.js)$/.test(pathname)) seen.push(pathname.replace(/^.*\/pkg\//, ''));
+  });
+  return seen;
+}
+
+/** Takes screenshot `name` and asserts that links 0, 3 and 5 of the arm are drawn (≥ 60 % lit) where the
+ *  camera projects them; returns the screenshot, the view's box and the projected link points. */
+export async function assertArmDrawn(page, name) {
+  const png = await screenshot(page, name);
+  const box = await page.locator('#view').boundingBox();
+  const points = await page.evaluate(() => window.labView.view.linkPoints());
+  for (const i of [0, 3, 5]) {
+    const fraction = litFraction(png, points[i][0] + box.x, points[i][1] + box.y, 2);
+    assert.ok(fraction >= 0.6, `${name}: link ${i} ${(fraction * 100).toFixed(0)} % lit`);
+  }
+  return { png, box, points };
 }
 
 /** Registers before/after hooks that start the lab's server and a Chromium (launch `options`) for the

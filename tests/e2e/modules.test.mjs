@@ -6,30 +6,9 @@
 // webgpu.test.mjs.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { labSuite, screenshot, litFraction } from './harness.mjs';
+import { labSuite, moduleRequests, assertArmDrawn } from './harness.mjs';
 
 const suite = labSuite();
-
-/** The wasm and JS files of the modules a page requested, as paths under pkg/ without the query. */
-function moduleRequests(page) {
-  const seen = [];
-  page.on('request', (request) => {
-    const { pathname } = new URL(request.url());
-    if (/\/pkg\/.*puma_lab(_bg\.wasm|\.js)$/.test(pathname)) seen.push(pathname.replace(/^.*\/pkg\//, ''));
-  });
-  return seen;
-}
-
-/** Asserts that links 0, 3 and 5 of the arm are drawn where the camera projects them. */
-async function assertArmDrawn(page, name) {
-  const png = await screenshot(page, name);
-  const box = await page.locator('#view').boundingBox();
-  const points = await page.evaluate(() => window.labView.view.linkPoints());
-  for (const i of [0, 3, 5]) {
-    const fraction = litFraction(png, points[i][0] + box.x, points[i][1] + box.y, 2);
-    assert.ok(fraction >= 0.6, `${name}: link ${i} ${(fraction * 100).toFixed(0)} % lit`);
-  }
-}
 
 test('without a WebGPU adapter the page downloads only the WebGL2 module, says so and draws the arm', async () => {
   const page = await suite.browser.newPage({ viewport: { width: 1280, height: 800 } });

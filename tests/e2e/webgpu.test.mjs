@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import { labSuite, screenshot, litFraction, pixel } from './harness.mjs';
+import { labSuite, screenshot, pixel, moduleRequests, assertArmDrawn } from './harness.mjs';
 
 
 /** Starts Xvfb on the first free display from :91 and resolves once its socket exists. */
@@ -34,16 +34,6 @@ const suite = labSuite(
   },
 );
 
-/** The module files (under pkg/, without the query) the page requests from now on. */
-function moduleRequests(page) {
-  const seen = [];
-  page.on('request', (request) => {
-    const { pathname } = new URL(request.url());
-    if (/\/pkg\/.*puma_lab(_bg\.wasm|\.js)$/.test(pathname)) seen.push(pathname.replace(/^.*\/pkg\//, ''));
-  });
-  return seen;
-}
-
 test('with WebGPU available the page downloads the WebGPU module alone, says so and draws the arm', async () => {
   const page = await suite.browser.newPage({ viewport: { width: 1280, height: 800 } });
   const errors = [];
@@ -60,13 +50,7 @@ test('with WebGPU available the page downloads the WebGPU module alone, says so 
     assert.equal(await page.textContent('#status'), 'Rendering with WebGPU');
     assert.deepEqual(requested.sort(), ['webgpu/puma_lab.js', 'webgpu/puma_lab_bg.wasm'], requested.join(', '));
     await page.waitForTimeout(500);
-    const png = await screenshot(page, 'page-webgpu');
-    const box = await page.locator('#view').boundingBox();
-    const points = await page.evaluate(() => window.labView.view.linkPoints());
-    for (const i of [0, 3, 5]) {
-      const fraction = litFraction(png, points[i][0] + box.x, points[i][1] + box.y, 2);
-      assert.ok(fraction >= 0.6, `link ${i} under WebGPU: ${(fraction * 100).toFixed(0)} % lit`);
-    }
+    const { png, box } = await assertArmDrawn(page, 'page-webgpu');
     // Colours are encoded for display as on WebGL2: the background is the same dark slate, not near black.
     const [r, g, b] = pixel(png, box.x + 8, box.y + 8);
     assert.ok(Math.abs(r - 34) <= 8 && Math.abs(g - 37) <= 8 && Math.abs(b - 45) <= 8, `WebGPU background ${[r, g, b]}, WebGL2 draws (34, 37, 45)`);
@@ -92,13 +76,7 @@ test('an adapter that gives no device: the page falls back to the WebGL2 module,
     assert.equal(await page.textContent('#status'), 'Rendering with WebGL2 (the WebGPU module found no GPU device)');
     assert.deepEqual(requested, ['webgpu/puma_lab.js', 'webgpu/puma_lab_bg.wasm', 'webgl2/puma_lab.js', 'webgl2/puma_lab_bg.wasm']);
     await page.waitForTimeout(500);
-    const png = await screenshot(page, 'page-webgpu-fallback');
-    const box = await page.locator('#view').boundingBox();
-    const points = await page.evaluate(() => window.labView.view.linkPoints());
-    for (const i of [0, 3, 5]) {
-      const fraction = litFraction(png, points[i][0] + box.x, points[i][1] + box.y, 2);
-      assert.ok(fraction >= 0.6, `link ${i} after the fallback: ${(fraction * 100).toFixed(0)} % lit`);
-    }
+    const { box, points } = await assertArmDrawn(page, 'page-webgpu-fallback');
     // The view on the fresh canvas takes input: a wheel zooms (the camera moves, the links' projections change).
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.wheel(0, -400);

@@ -172,6 +172,11 @@ def function(name, doc, outputs, args, result_type, build):
     return [*doc, f"pub fn {name}({args}) -> {result_type} {{", *lines, "    " + build(results), "}"], ops
 
 
+def joints(entries):
+    """The body that returns six expressions as a `Joints`."""
+    return "Joints::new(\n        " + ",\n        ".join(entries) + ",\n    )"
+
+
 def main():
     out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "crate/core/src/model/closed_form.rs")
     a = mass_matrix()
@@ -192,7 +197,7 @@ def main():
         b_plus_g,
         "s: &[f64; DOF], c: &[f64; DOF], qd: &Joints",
         "Joints",
-        lambda e: "Joints::new(\n        " + ",\n        ".join(e) + ",\n    )",
+        joints,
     )
     g_lines, g_ops = function(
         "gravity_torque",
@@ -200,7 +205,7 @@ def main():
         g,
         "s: &[f64; DOF], c: &[f64; DOF]",
         "Joints",
-        lambda e: "Joints::new(\n        " + ",\n        ".join(e) + ",\n    )",
+        joints,
     )
     header = [
         "//! A(q), b(q, q̇) + G(q) and G(q) of the PUMA 560 in closed form, for this lab's parameters.",
