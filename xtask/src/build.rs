@@ -1,6 +1,7 @@
 //! `cargo xtask build`: the three release wasm modules (the page over WebGPU, the page over WebGL2, the
-//! JavaScript API alone), wasm-bindgen's JS glue and wasm-opt for each, the code editor's bundle (esbuild),
-//! precompressed copies for the server, and the loader's table of versioned module URLs, into web/pkg/.
+//! JavaScript API alone), wasm-bindgen's JS glue and wasm-opt for each (with the imports' names shortened,
+//! `imports.rs`), the code editor's bundle (esbuild), precompressed copies for the server, and the loader's
+//! table of versioned module URLs, into web/pkg/.
 
 use crate::root;
 use crate::setup::{self, run};
@@ -227,6 +228,7 @@ fn build_module(root: &Path, module: &Module, wasm_opt: &Path) -> Result<PathBuf
     ];
     let cache = root.join("target/wasm-opt-cache").join(format!("{}{}", module.name, module.opt_level));
     optimise(wasm_opt, module.opt_level, &features, &out.join("puma_lab_bg.wasm"), &cache)?;
+    crate::imports::shorten(&out.join("puma_lab_bg.wasm"), &out.join("puma_lab.js"))?;
     minify_glue(root, &out)?;
     println!("xtask: the {} module: {:.1} s", module.name, started.elapsed().as_secs_f64());
     Ok(out)

@@ -12,6 +12,7 @@ mod build;
 mod doc_units;
 mod generated;
 mod grade;
+mod imports;
 mod links;
 mod scenarios;
 mod serve;
