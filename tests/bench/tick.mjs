@@ -58,9 +58,18 @@ function print(name, s) {
   console.log(`wasm (Node ${process.version}) ${name.padEnd(23)} median ${s.median.toFixed(0)} ns/tick (p10 ${s.p10.toFixed(0)}, p90 ${s.p90.toFixed(0)})`);
 }
 
+// Only the benchmark's own module (`cargo xtask bench` builds it with the `reference` feature) has the
+// reference algorithms; on a shipped module (PUMA_LAB_PKG=web/pkg) the closed forms are timed alone.
+const hasReference = typeof lab.Lab.prototype.__benchReferenceAlgorithms === 'function';
+if (!hasReference) console.log(`${pkg} has no reference algorithms: timing the closed forms alone`);
 const out = {};
 for (const mode of ['float', 'jgoto', 'goto', 'goto-singular']) {
   const closed = new lab.Lab();
+  if (!hasReference) {
+    [out[mode]] = bench(mode, [closed]);
+    print(mode, out[mode]);
+    continue;
+  }
   const old = new lab.Lab();
   old.__benchReferenceAlgorithms(true);
   [out[mode], out[`${mode}-reference`]] = bench(mode, [closed, old]);

@@ -43,9 +43,12 @@ pub fn command() -> Result<(), String> {
         .collect::<Result<_, String>>()?;
 
     crate::build::build()?;
-    println!("xtask: wasm ticks (Node, tests/bench/tick.mjs)");
+    // The shipped API module has no reference algorithms: the Node benchmark loads its own build with them.
+    let pkg = crate::build::build_bench_module()?;
+    println!("xtask: wasm ticks (Node, tests/bench/tick.mjs, the module in {})", pkg.display());
     let out = Command::new("node")
         .arg("tests/bench/tick.mjs")
+        .env("PUMA_LAB_PKG", &pkg)
         .current_dir(&root)
         .output()
         .map_err(|e| format!("cannot run node: {e}"))?;

@@ -190,8 +190,34 @@ fn size(dir: &Path) -> Result<Size, String> {
     })
 }
 
-/// Builds one module's crate, runs wasm-bindgen into its folder, and wasm-opt on the result.
-fn build_module(root: &Path, module: &Module, wasm_opt: &Path) -> Result<PathBuf, String> {
+/// The benchmark's API module: the shipped one plus the reference algorithms and the JS hook that
+/// switches a lab to them (`tests/bench/tick.mjs`), built apart, into target/bench-pkg/.
+const BENCH_MODULE: Module = Module {
+    name: "api-reference",
+    feature: Some("reference"),
+    dir: "",
+    budget_kib: f64::INFINITY,
+    profile: "api-reference",
+    opt_level: "-Oz",
+};
+
+/// Builds the benchmark's API module (`BENCH_MODULE`) and returns its folder, for `PUMA_LAB_PKG`.
+pub fn build_bench_module() -> Result<PathBuf, String> {
+    setup::wasm_target()?;
+    setup::wasm_bindgen_cli()?;
+    let wasm_opt = setup::wasm_opt()?;
+    setup::npm_packages()?;
+    let root = root();
+    let out = root.join("target/bench-pkg");
+    build_module(&root, &BENCH_MODULE, &wasm_opt, &out)?;
+    // Node reads the glue as an ES module through this file, as it does web/pkg's.
+    std::fs::write(out.join("package.json"), "{ \"type\": \"module\", \"private\": true }\n")
+        .map_err(|e| io(&out.join("package.json"), e))?;
+    Ok(out)
+}
+
+/// Builds one module's crate, runs wasm-bindgen into `out`, and wasm-opt on the result.
+fn build_module(root: &Path, module: &Module, wasm_opt: &Path, out: &Path) -> Result<(), String> {
     let started = Instant::now();
     println!("xtask: building the {} module for wasm32 (profile {})", module.name, module.profile);
     let mut cargo = Command::new("cargo");
@@ -203,8 +229,7 @@ fn build_module(root: &Path, module: &Module, wasm_opt: &Path) -> Result<PathBuf
         cargo.args(["--features", feature]);
     }
     run(cargo.current_dir(root))?;
-    let out = root.join("web/pkg").join(module.dir);
-    std::fs::create_dir_all(&out).map_err(|e| io(&out, e))?;
+    std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
     // Cargo keeps each feature set's artifact apart in target/; this is the one it has just linked.
     let input = std::env::var_os("CARGO_TARGET_DIR")
         .map_or_else(|| root.join("target"), PathBuf::from)
@@ -213,7 +238,7 @@ fn build_module(root: &Path, module: &Module, wasm_opt: &Path) -> Result<PathBuf
         .join("puma_lab.wasm");
     run(Command::new(setup::cargo_bin().join("wasm-bindgen"))
         .args(["--target", "web", "--out-name", "puma_lab", "--out-dir"])
-        .arg(&out)
+        .arg(out)
         .arg(&input))?;
     // The features Rust 1.95 enables by default for wasm32-unknown-unknown, plus SIMD (.cargo/config.toml);
     // wasm-opt must accept them.
@@ -229,9 +254,9 @@ fn build_module(root: &Path, module: &Module, wasm_opt: &Path) -> Result<PathBuf
     let cache = root.join("target/wasm-opt-cache").join(format!("{}{}", module.name, module.opt_level));
     optimise(wasm_opt, module.opt_level, &features, &out.join("puma_lab_bg.wasm"), &cache)?;
     crate::imports::shorten(&out.join("puma_lab_bg.wasm"), &out.join("puma_lab.js"))?;
-    minify_glue(root, &out)?;
+    minify_glue(root, out)?;
     println!("xtask: the {} module: {:.1} s", module.name, started.elapsed().as_secs_f64());
-    Ok(out)
+    Ok(())
 }
 
 /// Builds web/pkg/ and prints each module's size against its budget.
@@ -246,7 +271,9 @@ pub fn build() -> Result<(), String> {
     setup::npm_packages()?;
     let mut dirs = Vec::new();
     for module in &MODULES {
-        dirs.push(build_module(&root, module, &wasm_opt)?);
+        let out = pkg.join(module.dir);
+        build_module(&root, module, &wasm_opt, &out)?;
+        dirs.push(out);
     }
     // Node loads web/pkg/puma_lab.js as an ES module through this file (`spec/js-api.md`).
     std::fs::write(

@@ -8,9 +8,7 @@ use super::gains::Gains;
 use super::get_escape_torque::{get_escape_torque, goal_configuration, goal_configuration_of};
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
 use super::laws::op_goto_selected;
-use super::op_dynamics::{
-    TaskInertia, blend, op_dynamics_plain, op_dynamics_singular, op_dynamics_singular_shared,
-};
+use super::op_dynamics::{TaskInertia, blend, op_dynamics_plain, op_dynamics_singular_shared};
 use crate::math::Joints;
 use crate::model::inverse_kinematics::SolutionCache;
 use crate::model::tick::{Algorithms, Dynamics};
@@ -152,7 +150,10 @@ fn singular_law<H: SingularityHandler + ?Sized>(
             let task_inertia = task_inertia.get_or_insert_with(|| TaskInertia::new(d));
             op_dynamics_singular_shared(d, task_inertia, &f_prime, bias, &selection, &gamma_0)
         }
-        Algorithms::Reference => op_dynamics_singular(d, &f_prime, bias, &selection, &gamma_0),
+        #[cfg(feature = "reference")]
+        Algorithms::Reference => {
+            super::op_dynamics::op_dynamics_singular(d, &f_prime, bias, &selection, &gamma_0)
+        }
     })
 }
 

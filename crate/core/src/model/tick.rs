@@ -9,11 +9,14 @@
 
 use super::cholesky::Cholesky6;
 use super::closed_form;
+#[cfg(feature = "reference")]
 use super::dynamics::{coriolis_and_gravity, gravity_torque, mass_matrix, mass_matrix_with_rotors};
 use super::kinematics::Kinematics;
 use super::puma560::{DOF, ROTOR_INERTIA};
 use crate::math::{Jacobian, Joints, MassMatrix};
-use nalgebra::{Cholesky, Const, Vector6};
+use nalgebra::Vector6;
+#[cfg(feature = "reference")]
+use nalgebra::{Cholesky, Const};
 
 /// Which algorithms a tick's model quantities (and the singular law) come from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -22,7 +25,9 @@ pub enum Algorithms {
     #[default]
     ClosedForm,
     /// The general algorithms (RNEA, CRBA, nalgebra's 6×6 factorisations): the reference the closed forms
-    /// are tested against and the benchmark's baseline.
+    /// are tested against and the benchmark's baseline (with the `reference` feature: the tests and the
+    /// benchmarks build it, the shipped modules do not).
+    #[cfg(feature = "reference")]
     Reference,
 }
 
@@ -30,6 +35,7 @@ pub enum Algorithms {
 #[derive(Clone, Copy, Debug)]
 enum Factor {
     Unrolled(Cholesky6),
+    #[cfg(feature = "reference")]
     Reference(Cholesky<f64, Const<6>>),
 }
 
@@ -69,6 +75,7 @@ impl Dynamics {
     }
 
     /// The same quantities from the general algorithms (CRBA, RNEA, nalgebra's Cholesky): the reference.
+    #[cfg(feature = "reference")]
     pub fn new_reference(q: &Joints, dq: &Joints, rotors: bool) -> Self {
         let kin = Kinematics::new(q);
         let a = if rotors { mass_matrix_with_rotors(&kin) } else { mass_matrix(&kin) };
@@ -90,6 +97,7 @@ impl Dynamics {
     pub fn with(algorithms: Algorithms, q: &Joints, dq: &Joints, rotors: bool) -> Self {
         match algorithms {
             Algorithms::ClosedForm => Self::new(q, dq, rotors),
+            #[cfg(feature = "reference")]
             Algorithms::Reference => Self::new_reference(q, dq, rotors),
         }
     }
@@ -98,6 +106,7 @@ impl Dynamics {
     pub fn solve_a(&self, x: &Joints) -> Joints {
         match &self.a_factor {
             Factor::Unrolled(factor) => factor.solve(x),
+            #[cfg(feature = "reference")]
             Factor::Reference(factor) => factor.solve(x),
         }
     }
@@ -106,6 +115,7 @@ impl Dynamics {
     pub fn solve_a_matrix(&self, m: &Jacobian) -> Jacobian {
         match &self.a_factor {
             Factor::Unrolled(factor) => factor.solve_matrix(m),
+            #[cfg(feature = "reference")]
             Factor::Reference(factor) => factor.solve(m),
         }
     }
@@ -114,6 +124,7 @@ impl Dynamics {
     pub fn gravity(&self) -> Joints {
         match self.algorithms {
             Algorithms::ClosedForm => closed_form::gravity_torque(&self.kin.sin_q, &self.kin.cos_q),
+            #[cfg(feature = "reference")]
             Algorithms::Reference => gravity_torque(&self.kin),
         }
     }

@@ -11,6 +11,7 @@ use puma_core::control::modes::Mode;
 use puma_core::error::{InputError, JsNumber};
 use puma_core::lab::{Lab, MAX_STEP_TICKS};
 use puma_core::math::{Joints, Vec3};
+#[cfg(feature = "reference")]
 use puma_core::model::tick::Algorithms;
 use puma_core::settings::Settings;
 use wasm_bindgen::prelude::*;
@@ -191,6 +192,17 @@ impl JsLab {
         super::student::set_student_code(&mut self.lab, &code).map_err(|e| js_error("setStudentCode", &e))
     }
 
+    /// The names of every mode.
+    pub fn modes() -> Array {
+        Mode::ALL.iter().map(|m| JsValue::from_str(m.name())).collect()
+    }
+}
+
+/// The benchmark's module only (the `reference` feature, which `cargo xtask bench` builds; the shipped
+/// modules leave it out).
+#[cfg(feature = "reference")]
+#[wasm_bindgen(js_class = Lab)]
+impl JsLab {
     /// Internal, for `tests/bench/tick.mjs` only (not part of `spec/js-api.md`): `true` runs the tick on
     /// the general algorithms the closed forms replaced (RNEA, CRBA, nalgebra's factorisations), so that
     /// the benchmark times both in one run; `false` (the default) on the closed forms.
@@ -198,10 +210,5 @@ impl JsLab {
     #[wasm_bindgen(js_name = __benchReferenceAlgorithms, skip_typescript)]
     pub fn bench_reference_algorithms(&mut self, reference: bool) {
         self.lab.set_algorithms(if reference { Algorithms::Reference } else { Algorithms::ClosedForm });
-    }
-
-    /// The names of every mode.
-    pub fn modes() -> Array {
-        Mode::ALL.iter().map(|m| JsValue::from_str(m.name())).collect()
     }
 }
