@@ -165,6 +165,6 @@ pub fn command(
             op_dynamics(&op_track(&here, &d.twist(), sample, op), &pose_error(&here, goal))?
         }
         // A mode given the wrong kind of target is a bug in the caller (Lab pairs them).
-        (mode, target) => panic!("mode {} cannot use target {target:?}", mode.name()),
+        (mode, _) => panic!("mode {} cannot use this kind of target", mode.name()),
     })
 }

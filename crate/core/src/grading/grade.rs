@@ -75,11 +75,12 @@ fn errors(goal: &Pose, lab: &Lab) -> (f64, f64) {
 /// Runs `scenario` on a fresh lab with `handler` (`None`: the lab's own solution) and judges it.
 pub fn run_scenario(scenario: &Scenario, handler: Option<Box<dyn CustomHandler>>) -> ScenarioReport {
     let settings = grading_settings();
-    let mut lab = Lab::new(settings).expect("the grading settings are valid");
+    let mut lab = Lab::new(settings).unwrap_or_else(|_| panic!("the grading settings are valid"));
     lab.set_handler(handler);
-    lab.reset(Some(scenario.q0)).expect("a scenario starts within the joint limits");
+    lab.reset(Some(scenario.q0)).unwrap_or_else(|_| panic!("a scenario starts within the joint limits"));
     lab.set_mode(Mode::Goto);
-    lab.set_goal_pose(scenario.goal).expect("a scenario's goal lies within the accepted box");
+    lab.set_goal_pose(scenario.goal)
+        .unwrap_or_else(|_| panic!("a scenario's goal lies within the accepted box"));
     let ticks = (CRITERIA.seconds * settings.servo_rate).round() as u64;
     let mut time_to_goal = None;
     let mut samples = Vec::with_capacity((ticks / SAMPLE_TICKS) as usize + 1);

@@ -188,7 +188,7 @@ fn draw_target(rng: &mut Rng, q0: &Joints, bound: &SingularityBound) -> Joints {
 
 /// Whether the lab's own first goto tick from `q0` toward `goal` stays within the torque limits.
 fn first_tick_within_limits(q0: &Joints, goal: &Pose) -> bool {
-    let mut lab = Lab::new(Settings::default()).expect("default settings are valid");
+    let mut lab = Lab::new(Settings::default()).unwrap_or_else(|_| panic!("default settings are valid"));
     let started = lab.reset(Some(*q0)).is_ok() && {
         lab.set_mode(Mode::Goto);
         lab.set_goal_pose(*goal).is_ok()

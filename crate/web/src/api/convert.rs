@@ -57,8 +57,10 @@ thread_local! {
         let prototype = Object::get_prototype_of(&float64_prototype);
         let getter = |key: &JsValue| -> Function {
             let descriptor = Reflect::get_own_property_descriptor(&prototype, key)
-                .expect("%TypedArray%.prototype is an ordinary object");
-            Reflect::get(&descriptor, &"get".into()).expect("a property descriptor is a plain object").unchecked_into()
+                .unwrap_or_else(|_| panic!("%TypedArray%.prototype is an ordinary object"));
+            Reflect::get(&descriptor, &"get".into())
+                .unwrap_or_else(|_| panic!("a property descriptor is a plain object"))
+                .unchecked_into()
         };
         TypedArrayGetters { name: getter(&Symbol::to_string_tag().into()), length: getter(&"length".into()) }
     };
@@ -216,7 +218,8 @@ pub fn row_major<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64
 
 /// Sets `object[key] = value` on a fresh object (cannot fail for plain objects).
 pub fn set(object: &Object, key: &str, value: &JsValue) {
-    Reflect::set(object, &JsValue::from_str(key), value).expect("setting a property of a plain object");
+    Reflect::set(object, &JsValue::from_str(key), value)
+        .unwrap_or_else(|_| panic!("setting a property of a plain object"));
 }
 
 /// Whether `value` is a plain object: `{ ... }` or `Object.create(null)`, or a Proxy of one; not an
@@ -245,5 +248,5 @@ pub fn get(arg: &'static str, object: &JsValue, key: &JsValue) -> Result<JsValue
 pub fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
     value
         .serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
-        .expect("plain data serializes to JS")
+        .unwrap_or_else(|_| panic!("plain data serializes to JS"))
 }

@@ -203,7 +203,7 @@ fn handler_for(code: &JsValue) -> Result<Option<Box<dyn CustomHandler>>, InputEr
     if code.is_null() {
         return Ok(None);
     }
-    let mut scratch = Lab::new(Settings::default()).expect("default settings are valid");
+    let mut scratch = Lab::new(Settings::default()).unwrap_or_else(|_| panic!("default settings are valid"));
     set_student_code(&mut scratch, code)?;
     Ok(scratch.handler().map(|h| h.clone_box()))
 }
