@@ -4,7 +4,7 @@ use super::convert::{js_error, numbers, read_array, row_major, set};
 use js_sys::Object;
 use puma_core::error::check_range;
 use puma_core::math::Joints;
-use puma_core::model::dynamics::{coriolis_torque, gravity_torque, mass_matrix};
+use puma_core::model::closed_form;
 use puma_core::model::kinematics::Kinematics;
 use puma_core::model::puma560::ROTOR_INERTIA;
 use puma_core::model::singularity_functions::SingularityFunctions;
@@ -13,6 +13,10 @@ use wasm_bindgen::prelude::*;
 
 /// The PUMA 560 model at joint angles `q` \[rad\] and rates `qd` \[rad/s\] (default zeros): positions,
 /// rotation, Jacobians, A, rotor inertia, G, b and the singularity functions (`spec/js-api.md`).
+///
+/// A, G and b come from the closed forms the lab's servo tick uses (`closed_form.rs`, equal to the RNEA and
+/// CRBA of `dynamics.rs` to 1e-12, which the shipped modules leave out); b is (b + G)(q, q̇) − (b + G)(q, 0),
+/// so that it is exactly zero at q̇ = 0.
 ///
 /// Each rate must lie within ±`MAX_RATE` (100 rad/s, the rate the simulation takes as divergence; the
 /// PUMA's own maximum is about 4 rad/s), where b, quadratic in `qd`, stays far from overflow.
@@ -28,6 +32,9 @@ pub fn puma_model(q: JsValue, qd: JsValue) -> Result<Object, JsError> {
         check_range("qd", Some(i), rate, -MAX_RATE, MAX_RATE).map_err(|e| js_error("pumaModel", &e))?;
     }
     let kin = Kinematics::new(&q);
+    let (sin_q, cos_q) = (&kin.sin_q, &kin.cos_q);
+    let at_rest = closed_form::coriolis_and_gravity(sin_q, cos_q, &Joints::zeros());
+    let coriolis = closed_form::coriolis_and_gravity(sin_q, cos_q, &qd) - at_rest;
     let functions = SingularityFunctions::new(&q);
     let out = Object::new();
     set(&out, "wristPosition", &numbers(kin.p_wrist_in_base().iter()));
@@ -35,10 +42,10 @@ pub fn puma_model(q: JsValue, qd: JsValue) -> Result<Object, JsError> {
     set(&out, "rotation", &row_major(&kin.base_from_wrist_rotation()));
     set(&out, "jacobian", &row_major(&kin.jacobian()));
     set(&out, "flangeJacobian", &row_major(&kin.flange_jacobian()));
-    set(&out, "massMatrix", &row_major(&mass_matrix(&kin)));
+    set(&out, "massMatrix", &row_major(&closed_form::mass_matrix(sin_q, cos_q)));
     set(&out, "rotorInertia", &numbers(ROTOR_INERTIA.iter()));
-    set(&out, "gravity", &numbers(gravity_torque(&kin).iter()));
-    set(&out, "coriolis", &numbers(coriolis_torque(&kin, &qd).iter()));
+    set(&out, "gravity", &numbers(closed_form::gravity_torque(sin_q, cos_q).iter()));
+    set(&out, "coriolis", &numbers(coriolis.iter()));
     let singular = Object::new();
     set(&singular, "head", &functions.head.into());
     set(&singular, "elbow", &functions.elbow.into());
