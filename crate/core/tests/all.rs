@@ -38,6 +38,8 @@ mod modes;
 mod op_dynamics;
 #[path = "plots.rs"]
 mod plots;
+#[path = "pseudo_inverse.rs"]
+mod pseudo_inverse;
 #[path = "push.rs"]
 mod push;
 #[path = "reference_trajectory.rs"]

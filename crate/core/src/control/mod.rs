@@ -6,7 +6,7 @@
 //! - `handler`: the trait they sit behind, with the lab's own solution as its implementation.
 //! - `laws`: the joint and operational-space laws (PD, velocity saturation, tracking) that the modes and
 //!   the escape torque share; `gains`: what they read from the settings.
-//! - `modes`: one small arm per mode; `orientation`, `trajectory`: their helpers; `stability`: the gain
+//! - `modes`: one small arm per mode; `orientation`, `trajectory`, `pseudo_inverse`: their helpers; `stability`: the gain
 //!   scale that keeps the undecoupled modes' loops stable at the servo rate.
 
 pub mod detection;
@@ -19,6 +19,7 @@ pub mod laws;
 pub mod modes;
 pub mod op_dynamics;
 pub mod orientation;
+pub mod pseudo_inverse;
 pub mod stability;
 pub mod trajectory;
 

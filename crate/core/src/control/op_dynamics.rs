@@ -5,20 +5,32 @@
 
 use super::detection::{Locks, Weights};
 use super::get_nonsingular_selection::Selection;
+use super::pseudo_inverse::pseudo_inverse;
 use crate::math::{Joints, Mat3};
 use crate::model::cholesky::Cholesky6;
 use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
 
-/// The 3×3 inverse, or the pseudo-inverse when the block is singular to working precision.
+/// The 3×3 inverse by cofactors, or the pseudo-inverse when the block is singular to working precision
+/// (|det M| ≤ 1e-13 ‖M‖³, compared squared so that no square root is taken).
 fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
-    let scale = m.norm().max(f64::MIN_POSITIVE);
-    if m.determinant().abs() > 1e-13 * scale * scale * scale
-        && let Some(inverse) = m.try_inverse()
-    {
-        return inverse;
+    // Cofactors of M; row i of the adjugate is column i of the cofactor matrix.
+    let c00 = m[(1, 1)] * m[(2, 2)] - m[(1, 2)] * m[(2, 1)];
+    let c01 = m[(1, 2)] * m[(2, 0)] - m[(1, 0)] * m[(2, 2)];
+    let c02 = m[(1, 0)] * m[(2, 1)] - m[(1, 1)] * m[(2, 0)];
+    let det = m[(0, 0)] * c00 + m[(0, 1)] * c01 + m[(0, 2)] * c02;
+    let scale_squared = m.norm_squared().max(f64::MIN_POSITIVE);
+    if det * det > 1e-26 * scale_squared * scale_squared * scale_squared {
+        let inv_det = 1.0 / det;
+        let c10 = m[(0, 2)] * m[(2, 1)] - m[(0, 1)] * m[(2, 2)];
+        let c11 = m[(0, 0)] * m[(2, 2)] - m[(0, 2)] * m[(2, 0)];
+        let c12 = m[(0, 1)] * m[(2, 0)] - m[(0, 0)] * m[(2, 1)];
+        let c20 = m[(0, 1)] * m[(1, 2)] - m[(0, 2)] * m[(1, 1)];
+        let c21 = m[(0, 2)] * m[(1, 0)] - m[(0, 0)] * m[(1, 2)];
+        let c22 = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        return Mat3::new(c00, c10, c20, c01, c11, c21, c02, c12, c22) * inv_det;
     }
-    m.pseudo_inverse(1e-9 * scale).unwrap_or_else(|_| Mat3::zeros())
+    pseudo_inverse(m, 1e-9 * scale_squared.sqrt())
 }
 
 /// J⁻¹ x using the wrist-centre Jacobian's block structure J = [[Jv_arm, 0], [Jω_arm, Jω_wrist]]:
@@ -68,7 +80,7 @@ pub fn reduced_dynamics(d: &Dynamics, selection: &Selection) -> ReducedDynamics 
     let lambda_r = match m.cholesky() {
         Some(factor) => factor.inverse(),
         // J_r lost rank (a combination the selection does not cover): least squares instead.
-        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
+        None => pseudo_inverse(&m, 1e-12),
     };
     ReducedDynamics { j_r, lambda_r, a_inv_j_r_t }
 }
@@ -151,7 +163,7 @@ pub fn op_dynamics_singular_shared(
     let z = match Cholesky6::new(&m) {
         Some(factor) => factor.solve(&y),
         // J_r lost rank (a combination the selection does not cover): least squares instead.
-        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()) * y,
+        None => pseudo_inverse(&m, 1e-12) * y,
     };
     d.j.transpose() * (s.transpose() * z) + gamma_0 + d.b_plus_g
 }
