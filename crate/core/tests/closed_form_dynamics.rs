@@ -1,7 +1,7 @@
-//! Pins the closed forms of `model/closed_form.rs` (A, b + G, G) and the unrolled Cholesky factor against
-//! the general algorithms they replace (CRBA, RNEA, nalgebra's Cholesky) on random configurations and
-//! rates within the joint limits, to 1e-12 relative to each quantity's scale; and the tick's `Dynamics`
-//! against `Dynamics::new_reference`, rotors on and off.
+//! Pins the closed forms of `model/closed_form.rs` (A, b + G, G) and the unrolled Cholesky factor (its
+//! solve and J A⁻¹ Jᵀ) against the general algorithms they replace (CRBA, RNEA, nalgebra's Cholesky) on
+//! random configurations and rates within the joint limits, to 1e-12 relative to each quantity's scale;
+//! and the tick's `Dynamics` against `Dynamics::new_reference`, rotors on and off.
 
 mod common;
 
@@ -76,6 +76,11 @@ fn unrolled_cholesky_solves_like_nalgebra() {
         assert!(error <= 1e-10, "A⁻¹x at {q:?}: relative difference {error:e} from nalgebra's");
         let residual = max_abs((a * ours - x).iter().copied()) / max_abs(x.iter().copied());
         assert!(residual <= 1e-13, "A (A⁻¹x) − x at {q:?}: {residual:e}");
+        // J A⁻¹ Jᵀ by the half solves on J's zero block, against nalgebra's full solves.
+        let j = Kinematics::new(&q).jacobian();
+        let expected = j * a.cholesky().expect("A is positive definite").solve(&j.transpose());
+        let error = relative(factor.j_a_inv_j_t(&j).iter(), expected.iter());
+        assert!(error <= 1e-10, "J A⁻¹ Jᵀ at {q:?}: relative difference {error:e} from nalgebra's");
     }
     let mut not_definite = mass_matrix(&Kinematics::new(&Joints::zeros()));
     not_definite[(3, 3)] = -1.0;

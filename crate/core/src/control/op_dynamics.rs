@@ -124,15 +124,9 @@ pub struct TaskInertia {
 }
 
 impl TaskInertia {
-    /// Λ⁻¹ at `d`: six solves with A's factor, then J times them (J's upper-right block is zero).
+    /// Λ⁻¹ at `d` (`Dynamics::lambda_inv`: half solves with A's factor on J's zero block).
     pub fn new(d: &Dynamics) -> Self {
-        let a_inv_j_t = d.solve_a_matrix(&d.j.transpose());
-        // Row i of J A⁻¹Jᵀ: the linear rows (i < 3) see only the arm's three columns of J.
-        let lambda_inv = Matrix6::from_fn(|i, k| {
-            let joints = if i < 3 { 3 } else { 6 };
-            (0..joints).map(|j| d.j[(i, j)] * a_inv_j_t[(j, k)]).sum()
-        });
-        Self { lambda_inv }
+        Self { lambda_inv: d.lambda_inv() }
     }
 }
 

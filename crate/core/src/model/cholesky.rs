@@ -1,16 +1,17 @@
-//! The Cholesky factor A = L Lᵀ of a 6×6 symmetric positive definite matrix, as straight-line code
-//! (`cholesky_unrolled.rs`, generated): the tick's A⁻¹. nalgebra's generic factor costs more than the
-//! closed-form A itself in wasm.
+//! The root-free Cholesky factorisation A = U D Uᵀ of a 6×6 symmetric positive definite matrix (U unit
+//! upper triangular, D diagonal), as straight-line code (`cholesky_unrolled.rs`, generated): the tick's
+//! A⁻¹. No square roots, and U⁻¹ keeps the zeros of the wrist-centre Jacobian's linear rows, which
+//! `j_a_inv_j_t` uses. nalgebra's generic factor costs more than the closed-form A itself in wasm.
 
-use super::cholesky_unrolled::{factor, solve};
+use super::cholesky_unrolled::{factor, j_a_inv_j_t, solve};
 use crate::math::{Jacobian, Joints, MassMatrix};
 
-/// L of A = L Lᵀ, with the reciprocals of its diagonal.
+/// U and D of A = U D Uᵀ, stored as the L D Lᵀ of A with reversed rows and columns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cholesky6 {
-    /// L's lower triangle packed by rows (L_ij at i(i+1)/2 + j).
-    l: [f64; 21],
-    /// 1 / L_ii.
+    /// L's strict lower triangle packed by rows (reversed indices).
+    l: [f64; 15],
+    /// 1 / D_i (reversed indices).
     inv_diag: [f64; 6],
 }
 
@@ -21,7 +22,7 @@ impl Cholesky6 {
         factor(a).map(|(l, inv_diag)| Self { l, inv_diag })
     }
 
-    /// A⁻¹ x: L y = x forward, then Lᵀ z = y backward.
+    /// A⁻¹ x = U⁻ᵀ D⁻¹ U⁻¹ x: two triangular solves and a scaling.
     pub fn solve(&self, x: &Joints) -> Joints {
         solve(&self.l, &self.inv_diag, x)
     }
@@ -33,5 +34,11 @@ impl Cholesky6 {
             out.set_column(j, &self.solve(&m.column(j).into_owned()));
         }
         out
+    }
+
+    /// J A⁻¹ Jᵀ for the wrist-centre Jacobian `j`, whose upper-right 3×3 block (the wrist joints' share
+    /// of the linear velocity) is zero and is not read: symmetric, by the factor's half solves only.
+    pub fn j_a_inv_j_t(&self, j: &Jacobian) -> Jacobian {
+        j_a_inv_j_t(&self.l, &self.inv_diag, j)
     }
 }

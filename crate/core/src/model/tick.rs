@@ -110,6 +110,15 @@ impl Dynamics {
         }
     }
 
+    /// Λ⁻¹ = J A⁻¹ Jᵀ, the inverse of the wrist centre's operational inertia [1/kg, m/(kg·m²), 1/(kg·m²)]:
+    /// by the factor's half solves on J's zero block, or, on the reference algorithms, as written.
+    pub fn lambda_inv(&self) -> Jacobian {
+        match &self.a_factor {
+            Factor::Unrolled(factor) => factor.j_a_inv_j_t(&self.j),
+            Factor::Reference(factor) => self.j * factor.solve(&self.j.transpose()),
+        }
+    }
+
     /// G(q) alone (only the modes without dynamic decoupling need it).
     pub fn gravity(&self) -> Joints {
         match self.algorithms {
