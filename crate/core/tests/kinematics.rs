@@ -127,13 +127,13 @@ fn structured_rotations_equal_the_matrices() {
         let kin = Kinematics::new(&rng.q());
         let v = rng.joints(1.0).fixed_rows::<3>(0).into_owned();
         for i in 0..6 {
-            let r = kin.parent_from_link[i].rotation;
+            let r = kin.parent_from_link(i).rotation;
             assert!((kin.to_parent(i, &v) - r * v).norm() < 1e-15, "to_parent({i})");
             assert!((kin.to_link(i, &v) - r.transpose() * v).norm() < 1e-15, "to_link({i})");
             let chained = if i == 0 {
-                kin.parent_from_link[0]
+                kin.parent_from_link(0)
             } else {
-                kin.base_from_link[i - 1].then(&kin.parent_from_link[i])
+                kin.base_from_link[i - 1].then(&kin.parent_from_link(i))
             };
             assert!(
                 (chained.rotation - kin.base_from_link[i].rotation).norm() < 1e-14,

@@ -39,7 +39,7 @@ pub fn inverse_dynamics(kin: &Kinematics, qd: &Joints, qdd: &Joints, gravity: Gr
     let mut force = [Vec3::zeros(); DOF];
     let mut moment = [Vec3::zeros(); DOF];
     for i in 0..DOF {
-        let p = &kin.parent_from_link[i].translation;
+        let p = &Kinematics::parent_translation(i);
         let omega_parent_in_link = kin.to_link(i, &omega);
         let v_dot_link = kin.to_link(i, &(omega_dot.cross(p) + omega.cross(&omega.cross(p)) + v_dot));
         omega_dot = kin.to_link(i, &omega_dot) + omega_parent_in_link.cross(&(z * qd[i])) + z * qdd[i];
@@ -58,7 +58,7 @@ pub fn inverse_dynamics(kin: &Kinematics, qd: &Joints, qdd: &Joints, gravity: Gr
     for i in (0..DOF).rev() {
         let (f_child, n_child) = if i + 1 < DOF {
             let f_child = kin.to_parent(i + 1, &f);
-            (f_child, kin.to_parent(i + 1, &n) + kin.parent_from_link[i + 1].translation.cross(&f_child))
+            (f_child, kin.to_parent(i + 1, &n) + Kinematics::parent_translation(i + 1).cross(&f_child))
         } else {
             (Vec3::zeros(), Vec3::zeros())
         };

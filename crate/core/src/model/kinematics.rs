@@ -5,12 +5,10 @@ use crate::math::{Jacobian, Joints, Mat3, Transform, Vec3};
 
 /// The link frames at one configuration: the data every other algorithm reads.
 ///
-/// `parent_from_link[i]` is T(i, i+1) of the modified-DH chain (0-based: entry 0 is T(0,1));
-/// `base_from_link[i]` is T(0, i+1). Frames 4, 5 and 6 share the wrist centre as origin.
+/// `base_from_link[i]` is T(0, i+1); `parent_from_link(i)` is T(i, i+1) of the modified-DH chain
+/// (0-based: entry 0 is T(0,1)). Frames 4, 5 and 6 share the wrist centre as origin.
 #[derive(Clone, Copy, Debug)]
 pub struct Kinematics {
-    /// Each link's frame in its parent's frame (modified DH).
-    pub parent_from_link: [Transform; DOF],
     /// Each link's frame in the base frame.
     pub base_from_link: [Transform; DOF],
     /// sin q_i and cos q_i, computed once and shared with the singularity functions.
@@ -68,19 +66,29 @@ fn rx_transpose(i: usize, v: Vec3) -> Vec3 {
 }
 
 impl Kinematics {
-    /// `parent_from_link[i].rotation * v` without a matrix product: R = Rx(α) Rz(q).
+    /// `parent_from_link(i).rotation * v` without a matrix product: R = Rx(α) Rz(q).
     #[inline]
     pub fn to_parent(&self, i: usize, v: &Vec3) -> Vec3 {
         let (s, c) = (self.sin_q[i], self.cos_q[i]);
         rx(i, Vec3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z))
     }
 
-    /// `parent_from_link[i].rotation.transpose() * v` without a matrix product: Rᵀ = Rz(q)ᵀ Rx(α)ᵀ.
+    /// `parent_from_link(i).rotation.transpose() * v` without a matrix product: Rᵀ = Rz(q)ᵀ Rx(α)ᵀ.
     #[inline]
     pub fn to_link(&self, i: usize, v: &Vec3) -> Vec3 {
         let (s, c) = (self.sin_q[i], self.cos_q[i]);
         let u = rx_transpose(i, *v);
         Vec3::new(c * u.x + s * u.y, -s * u.x + c * u.y, u.z)
+    }
+
+    /// Link i's frame in its parent's frame, T(i, i+1) (modified DH).
+    pub fn parent_from_link(&self, i: usize) -> Transform {
+        modified_dh(SIN_ALPHA[i], COS_ALPHA[i], LINK_A[i], LINK_D[i], self.sin_q[i], self.cos_q[i])
+    }
+
+    /// Link i's origin in its parent's frame \[m\]: T(i, i+1)'s translation, the same at every q.
+    pub fn parent_translation(i: usize) -> Vec3 {
+        Vec3::new(LINK_A[i], -SIN_ALPHA[i] * LINK_D[i], COS_ALPHA[i] * LINK_D[i])
     }
 
     /// Forward kinematics of every frame at joint angles `q` \[rad\].
@@ -90,17 +98,24 @@ impl Kinematics {
         for i in 0..DOF {
             (sin_q[i], cos_q[i]) = q[i].sin_cos();
         }
-        let parent_from_link: [Transform; DOF] = core::array::from_fn(|i| {
-            modified_dh(SIN_ALPHA[i], COS_ALPHA[i], LINK_A[i], LINK_D[i], sin_q[i], cos_q[i])
-        });
-        let mut base_from_link = parent_from_link;
+        let first = modified_dh(SIN_ALPHA[0], COS_ALPHA[0], LINK_A[0], LINK_D[0], sin_q[0], cos_q[0]);
+        let mut base_from_link = [first; DOF];
         for i in 1..DOF {
-            let prev = base_from_link[i - 1];
+            let prev = &base_from_link[i - 1];
             let rotation = next_rotation(&prev.rotation, i, sin_q[i], cos_q[i]);
-            let translation = prev.rotation * parent_from_link[i].translation + prev.translation;
+            // R_{0,i−1} (a x̂ + d Rx(α) ẑ): Rx(α) ẑ is ±y or z, so one column stands for the product.
+            let (r0, r1, r2) = (prev.rotation.column(0), prev.rotation.column(1), prev.rotation.column(2));
+            let along_d = if SIN_ALPHA[i] > 0.5 {
+                -r1
+            } else if SIN_ALPHA[i] < -0.5 {
+                r1.into_owned()
+            } else {
+                r2.into_owned()
+            };
+            let translation = r0 * LINK_A[i] + along_d * LINK_D[i] + prev.translation;
             base_from_link[i] = Transform { rotation, translation };
         }
-        Self { parent_from_link, base_from_link, sin_q, cos_q }
+        Self { base_from_link, sin_q, cos_q }
     }
 
     /// R03, the orientation of frame 3 in the base frame, at the arm angles `q_arm` = (q1, q2, q3) \[rad\]:
@@ -172,32 +187,34 @@ impl Kinematics {
 impl Kinematics {
     /// J̇ q̇ at the wrist centre: the acceleration [a; α] (base frame) the arm has with q̈ = 0 at rates `qd`.
     ///
-    /// Column i of J is [z_i × (p − o_i); z_i]; with ω_{i−1} the angular velocity of link i−1 and
-    /// v_i the velocity of origin o_i, ż_i = ω_{i−1} × z_i and d/dt (p − o_i) = v_p − v_i, so
+    /// Column i of J is [z_i × (p − o_i); z_i] (0-based i; z_i, o_i joint i+1's axis and origin); with
+    /// ω_i the angular velocity of the link joint i+1 turns (link i, ω_0 = 0) and v_i the velocity of o_i,
+    /// ż_i = ω_i × z_i and d/dt (p − o_i) = v_p − v_i, so
     /// J̇q̇ = Σ q̇_i [ż_i × (p − o_i) + z_i × (v_p − v_i); ż_i].
     pub fn bias_acceleration(&self, qd: &Joints) -> nalgebra::Vector6<f64> {
         let p = self.p_wrist_in_base();
-        // Velocities of every origin (o_i lies on link i−1) and angular velocities of every link.
-        let mut v_origin = [Vec3::zeros(); DOF];
-        let mut omega_before = [Vec3::zeros(); DOF];
-        let mut omega = Vec3::zeros();
-        for i in 0..DOF {
-            if i > 0 {
-                let step = self.origin_in_base(i) - self.origin_in_base(i - 1);
-                v_origin[i] = v_origin[i - 1] + omega.cross(&step);
-            }
-            omega_before[i] = omega;
-            omega += self.z_in_base(i) * qd[i];
+        let z: [Vec3; DOF] = core::array::from_fn(|i| self.z_in_base(i));
+        // ω_i: the angular velocity of link i (ω_0 = 0, the base).
+        let mut omega = [Vec3::zeros(); DOF];
+        for i in 1..DOF {
+            omega[i] = omega[i - 1] + z[i - 1] * qd[i - 1];
         }
-        // p is the origin of frames 4–6, fixed on link 3.
-        let v_p = v_origin[5];
-        let mut linear = Vec3::zeros();
+        // The velocities of the origins o_1 (on the base, still), o_2, o_3 and of p, the origin of frames
+        // 4–6 (o_4 = o_5 = o_6, fixed on link 3).
+        let o = [self.origin_in_base(0), self.origin_in_base(1), self.origin_in_base(2)];
+        let v1 = omega[1].cross(&(o[1] - o[0]));
+        let v2 = v1 + omega[2].cross(&(o[2] - o[1]));
+        let v_p = v2 + omega[3].cross(&(p - o[2]));
+        let v_origin = [Vec3::zeros(), v1, v2];
         let mut angular = Vec3::zeros();
-        for i in 0..DOF {
-            let z = self.z_in_base(i);
-            let z_dot = omega_before[i].cross(&z);
-            angular += z_dot * qd[i];
-            linear += (z_dot.cross(&(p - self.origin_in_base(i))) + z.cross(&(v_p - v_origin[i]))) * qd[i];
+        for i in 1..DOF {
+            angular += omega[i].cross(&z[i]) * qd[i];
+        }
+        // Joints 4–6 turn about axes through p, so their linear terms vanish (p − o_i = 0, v_p − v_i = 0).
+        let mut linear = z[0].cross(&v_p) * qd[0];
+        for i in 1..3 {
+            let z_dot = omega[i].cross(&z[i]);
+            linear += (z_dot.cross(&(p - o[i])) + z[i].cross(&(v_p - v_origin[i]))) * qd[i];
         }
         nalgebra::Vector6::new(linear.x, linear.y, linear.z, angular.x, angular.y, angular.z)
     }
