@@ -56,6 +56,8 @@ mod settings_table;
 mod share;
 #[path = "simulator.rs"]
 mod simulator;
+#[path = "sin_cos.rs"]
+mod sin_cos;
 #[path = "singularities.rs"]
 mod singularities;
 #[path = "singularity_handling.rs"]

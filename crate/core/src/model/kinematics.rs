@@ -1,7 +1,7 @@
 //! Forward kinematics of every frame and the geometric Jacobians of the PUMA 560 (model document).
 
 use super::puma560::{COS_ALPHA, DOF, FLANGE_OFFSET, LINK_A, LINK_D, SIN_ALPHA};
-use crate::math::{Jacobian, Joints, Mat3, Transform, Vec3};
+use crate::math::{Jacobian, Joints, Mat3, Transform, Vec3, sin_cos};
 
 /// The link frames at one configuration: the data every other algorithm reads.
 ///
@@ -96,7 +96,7 @@ impl Kinematics {
         let mut sin_q = [0.0; DOF];
         let mut cos_q = [0.0; DOF];
         for i in 0..DOF {
-            (sin_q[i], cos_q[i]) = q[i].sin_cos();
+            (sin_q[i], cos_q[i]) = sin_cos(q[i]);
         }
         let first = modified_dh(SIN_ALPHA[0], COS_ALPHA[0], LINK_A[0], LINK_D[0], sin_q[0], cos_q[0]);
         let mut base_from_link = [first; DOF];
@@ -122,10 +122,10 @@ impl Kinematics {
     /// the same products as `Kinematics::new` (bit for bit), without the wrist's three frames or any
     /// translation (the inverse kinematics needs it once per arm solution).
     pub fn arm_rotation(q_arm: &[f64; 3]) -> Mat3 {
-        let (s1, c1) = q_arm[0].sin_cos();
+        let (s1, c1) = sin_cos(q_arm[0]);
         let mut rotation = modified_dh(SIN_ALPHA[0], COS_ALPHA[0], LINK_A[0], LINK_D[0], s1, c1).rotation;
         for (i, q) in q_arm.iter().enumerate().skip(1) {
-            let (sq, cq) = q.sin_cos();
+            let (sq, cq) = sin_cos(*q);
             rotation = next_rotation(&rotation, i, sq, cq);
         }
         rotation

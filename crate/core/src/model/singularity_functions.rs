@@ -5,7 +5,7 @@
 
 use super::kinematics::Kinematics;
 use super::puma560::{A2, A3, D4, Q_MAX, Q_MIN};
-use crate::math::{Joints, Vec3};
+use crate::math::{Joints, Vec3, sin_cos};
 
 /// The three singularity functions at one configuration [m, m, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,9 +22,9 @@ pub struct SingularityFunctions {
 impl SingularityFunctions {
     /// Evaluates the three functions at `q` \[rad\].
     pub fn new(q: &Joints) -> Self {
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
-        Self::from_sines(s2, c2, s3, c3, q[4].sin())
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        Self::from_sines(s2, c2, s3, c3, sin_cos(q[4]).0)
     }
 
     /// The functions from the sines and cosines the kinematics already computed (no trigonometry).
@@ -63,7 +63,7 @@ impl SingularDirections {
 
 /// Head lock's singular direction: the y1 axis (−s1, c1, 0), linear.
 pub fn head_direction(q: &Joints) -> Vec3 {
-    let (s1, c1) = q[0].sin_cos();
+    let (s1, c1) = sin_cos(q[0]);
     Vec3::new(-s1, c1, 0.0)
 }
 
