@@ -258,11 +258,16 @@ impl Lab {
 
     /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
     fn tick(&mut self) -> bool {
-        let settings = self.settings;
+        let settings = &self.settings;
         let d = Dynamics::with(self.algorithms, &self.state.q, &self.state.dq, settings.rotor_inertia);
         let functions = SingularityFunctions::of(&d.kin);
         let locks = self.locks.update(&functions, &settings.singularity_bound);
-        let weights = Weights::new(&functions, &settings.singularity_bound, settings.singularity_blend_band);
+        // The blend weights matter only to OpDynamics (the handlers never run in the other modes).
+        let weights = if self.mode.uses_op_dynamics() {
+            Weights::new(&functions, &settings.singularity_bound, settings.singularity_blend_band)
+        } else {
+            Weights::default()
+        };
         let sample;
         let target = match self.mode {
             Mode::Float => Target::None,
@@ -283,12 +288,7 @@ impl Lab {
         };
         let handler: &mut dyn SingularityHandler = match self.handler.as_deref_mut() {
             Some(custom) => {
-                custom.begin_tick(&TickContext {
-                    time: self.state.time,
-                    tick: self.ticks,
-                    goal,
-                    settings: &settings,
-                });
+                custom.begin_tick(&TickContext { time: self.state.time, tick: self.ticks, goal, settings });
                 custom
             }
             None => {
@@ -296,7 +296,7 @@ impl Lab {
                 &mut self.own
             }
         };
-        let tau_commanded = match command(self.mode, &d, target, &Gains::from(&settings), &detection, handler)
+        let tau_commanded = match command(self.mode, &d, target, &Gains::from(settings), &detection, handler)
         {
             Ok(tau) => tau,
             Err(failure) => {

@@ -56,7 +56,8 @@ pub fn check_command(tau_commanded: &Joints, limits: &Joints, time: f64) -> Resu
 /// own inertia A_ii so that every joint's stop has the same natural frequency [N·m].
 pub fn joint_stop_torque(state: &State, a: &MassMatrix, servo_rate: f64) -> Joints {
     let omega = STOP_FREQUENCY.min(0.3 * servo_rate);
-    Joints::from_fn(|i, _| {
+    // `core::array::from_fn`, not nalgebra's `from_fn`, whose generic iterator path is not inlined in wasm.
+    Joints::from(core::array::from_fn(|i| {
         let (q, dq) = (state.q[i], state.dq[i]);
         let beyond = if q > Q_MAX[i] {
             q - Q_MAX[i]
@@ -69,7 +70,7 @@ pub fn joint_stop_torque(state: &State, a: &MassMatrix, servo_rate: f64) -> Join
         // Damp only the motion that goes further in, so the stop never pulls the joint back in.
         let inward = if beyond * dq > 0.0 { dq } else { 0.0 };
         -inertia * omega * omega * beyond - 2.0 * inertia * omega * inward
-    })
+    }))
 }
 
 /// Why a tick was refused: the figures that made the state absurd.

@@ -16,10 +16,10 @@ pub fn joint_pd(q: &Joints, dq: &Joints, q_goal: &Joints, gains: &JointGains) ->
 /// Velocity-saturated joint command −kv(q̇ − q̇_d) toward a joint displacement `delta` = q_d − q, with
 /// q̇_d = (kp/kv) delta clipped per joint to dqMax (zero command when kv = 0) [rad/s²].
 pub fn joint_velocity_saturated(dq: &Joints, delta: &Joints, gains: &JointGains) -> Joints {
-    Joints::from_fn(|i, _| {
+    Joints::from(core::array::from_fn(|i| {
         let (kp, kv, limit) = (gains.kp[i], gains.kv[i], gains.dq_max[i]);
         if kv > 0.0 { -kv * (dq[i] - finite_rate(kp / kv * delta[i]).clamp(-limit, limit)) } else { 0.0 }
-    })
+    }))
 }
 
 /// A desired rate (kp/kv) · error that stays usable when kv is tiny: kp/kv may overflow to ∞, and ∞ · 0
@@ -69,8 +69,10 @@ fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
 
 /// The unclipped desired twist (kp/kv) e of the velocity-saturated goto (zero where kv = 0).
 fn desired_twist(error: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
-    let ratio = Vector6::from_fn(|i, _| if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 });
-    ratio.component_mul(error).map(finite_rate)
+    Vector6::from(core::array::from_fn(|i| {
+        let ratio = if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 };
+        finite_rate(ratio * error[i])
+    }))
 }
 
 /// −kv(ẋ − ẋ_d) with ẋ_d's linear part clipped to vMax and its angular part to wMax.
