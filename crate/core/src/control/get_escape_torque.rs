@@ -140,14 +140,9 @@ pub fn goal_configuration(kin: &Kinematics, q: &Joints, dx: &Vector6<f64>) -> Op
 /// `goal_configuration` for the goal pose `goal` itself (the pose `dx` points to, without the rounding of
 /// going through the current pose and back), with the goal's solutions kept in `cache` while the goal
 /// stays the same: per tick only the nearest is picked.
-pub fn goal_configuration_of(
-    kin: &Kinematics,
-    q: &Joints,
-    goal: &Pose,
-    cache: &mut SolutionCache,
-) -> Option<Joints> {
-    let q1 = kin.sin_q[0].atan2(kin.cos_q[0]);
-    let p = nearest_reachable(&goal.position, q1, WORKSPACE_MARGIN);
+pub fn goal_configuration_of(q: &Joints, goal: &Pose, cache: &mut SolutionCache) -> Option<Joints> {
+    // The waist angle itself (within ±161°, so the atan2 of its sine and cosine would only round it).
+    let p = nearest_reachable(&goal.position, q[0], WORKSPACE_MARGIN);
     cache.nearest(q, &p, goal.orientation.to_rotation_matrix().matrix())
 }
 

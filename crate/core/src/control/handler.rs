@@ -202,7 +202,7 @@ impl SingularityHandler for LabSolution {
         let (goal, solutions) = (&self.goal, &mut self.solutions);
         let toward_goal = *self.toward_goal.get_or_insert_with(|| {
             match goal {
-                Some(goal) => goal_configuration_of(&d.kin, &d.q, goal, solutions),
+                Some(goal) => goal_configuration_of(&d.q, goal, solutions),
                 None => goal_configuration(&d.kin, &d.q, dx),
             }
             .map(|goal| get_escape_torque(d, dx, locks, gains, Some(&goal)))

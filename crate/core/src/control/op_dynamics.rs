@@ -105,7 +105,7 @@ pub fn op_dynamics_singular(
     gamma_0: &Joints,
 ) -> Joints {
     if d.algorithms == Algorithms::ClosedForm {
-        return op_dynamics_singular_shared(d, &TaskInertia::new(d), f_prime, bias, selection, gamma_0);
+        return op_dynamics_singular_shared(d, &mut TaskInertia::new(d), f_prime, bias, selection, gamma_0);
     }
     let ReducedDynamics { j_r, lambda_r, a_inv_j_r_t } = reduced_dynamics(d, selection);
     // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
@@ -121,12 +121,27 @@ pub fn op_dynamics_singular(
 pub struct TaskInertia {
     /// J A⁻¹ Jᵀ [1/kg, m/(kg·m²), 1/(kg·m²)].
     pub lambda_inv: Matrix6<f64>,
+    /// The last law's Γ0 and J A⁻¹ Γ0: the laws of one blend usually share Γ0 (the lab's own escape does
+    /// not depend on the locks), and then solve for it once.
+    escape: Option<(Joints, Vector6<f64>)>,
 }
 
 impl TaskInertia {
     /// Λ⁻¹ at `d` (`Dynamics::lambda_inv`: half solves with A's factor on J's zero block).
     pub fn new(d: &Dynamics) -> Self {
-        Self { lambda_inv: d.lambda_inv() }
+        Self { lambda_inv: d.lambda_inv(), escape: None }
+    }
+
+    /// J A⁻¹ Γ0, solved again only for a Γ0 other than the last one.
+    fn j_a_inv(&mut self, d: &Dynamics, gamma_0: &Joints) -> Vector6<f64> {
+        match self.escape {
+            Some((last, product)) if last == *gamma_0 => product,
+            _ => {
+                let product = d.j * d.solve_a(gamma_0);
+                self.escape = Some((*gamma_0, product));
+                product
+            }
+        }
     }
 }
 
@@ -134,12 +149,13 @@ impl TaskInertia {
 ///
 /// with M = S Λ⁻¹ Sᵀ = J_r A⁻¹ J_rᵀ (so Λ_r = M⁻¹) and y = S (f′ − J̇ q̇ − J A⁻¹ Γ0),
 /// τ = J_rᵀ Λ_r S (f′ − J̇ q̇) + Γ0 − J_rᵀ Λ_r J_r A⁻¹ Γ0 + b + G = Jᵀ Sᵀ (M⁻¹ y) + Γ0 + b + G:
-/// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r. The same algebra, so
-/// the result differs from the reference form only by rounding; a rank-deficient M takes the same
+/// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r, and only S's n′ rows
+/// enter the products (M symmetric, so its upper triangle is computed once). The same algebra, so the
+/// result differs from the reference form only by rounding; a rank-deficient M takes the same
 /// least-squares fallback.
 pub fn op_dynamics_singular_shared(
     d: &Dynamics,
-    task_inertia: &TaskInertia,
+    task_inertia: &mut TaskInertia,
     f_prime: &Vector6<f64>,
     bias: &Vector6<f64>,
     selection: &Selection,
@@ -147,19 +163,29 @@ pub fn op_dynamics_singular_shared(
 ) -> Joints {
     let (s, rows) = (&selection.s, selection.rows);
     // M = S Λ⁻¹ Sᵀ on its n′×n′ block, the identity past it (as in `reduced_dynamics`).
-    let lambda_inv_s_t = task_inertia.lambda_inv * s.transpose();
-    let mut m = s * lambda_inv_s_t;
-    for k in rows..6 {
-        m[(k, k)] = 1.0;
+    let s_rows: [Vector6<f64>; 6] = core::array::from_fn(|a| s.row(a).transpose());
+    let mut m = Matrix6::identity();
+    for b in 0..rows {
+        let lambda_inv_s_b = task_inertia.lambda_inv * s_rows[b];
+        for a in 0..=b {
+            let value = s_rows[a].dot(&lambda_inv_s_b);
+            m[(a, b)] = value;
+            m[(b, a)] = value;
+        }
     }
-    let a_inv_gamma_0 = d.solve_a(gamma_0);
-    let y = s * (f_prime - bias - d.j * a_inv_gamma_0);
+    let x = f_prime - bias - task_inertia.j_a_inv(d, gamma_0);
+    let y = Vector6::from(core::array::from_fn(|a| if a < rows { s_rows[a].dot(&x) } else { 0.0 }));
     let z = match Cholesky6::new(&m) {
         Some(factor) => factor.solve(&y),
         // J_r lost rank (a combination the selection does not cover): least squares instead.
         None => pseudo_inverse(&m, 1e-12) * y,
     };
-    d.j.transpose() * (s.transpose() * z) + gamma_0 + d.b_plus_g
+    // Sᵀ z over the n′ rows (S's rows past n′ are zero).
+    let mut s_t_z = Vector6::zeros();
+    for a in 0..rows {
+        s_t_z += s_rows[a] * z[a];
+    }
+    d.j.transpose() * s_t_z + gamma_0 + d.b_plus_g
 }
 
 /// The blend of the laws of every subset of locks (the lab's improvement on switching at the flags):
