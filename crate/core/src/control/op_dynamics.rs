@@ -6,7 +6,7 @@
 use super::detection::{Locks, Weights};
 use super::get_nonsingular_selection::Selection;
 use super::pseudo_inverse::pseudo_inverse;
-use crate::math::{Joints, Mat3};
+use crate::math::{Joints, Mat3, Vec3};
 use crate::model::cholesky::Cholesky6;
 use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
@@ -39,9 +39,15 @@ fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
 /// plain law makes it.
 pub fn solve_jacobian(d: &Dynamics, x: &Vector6<f64>) -> Joints {
     let j = &d.j;
-    let arm = inverse_or_pseudo(&j.fixed_view::<3, 3>(0, 0).into_owned()) * x.fixed_rows::<3>(0);
-    let rest = x.fixed_rows::<3>(3) - j.fixed_view::<3, 3>(3, 0) * arm;
-    let wrist = inverse_or_pseudo(&j.fixed_view::<3, 3>(3, 3).into_owned()) * rest;
+    // The blocks entry by entry (a view's `into_owned`, like `from_fn`, takes nalgebra's generic iterator
+    // path, which wasm does not inline).
+    let block = |row: usize, col: usize| {
+        let at = |r: usize, c: usize| j[(row + r, col + c)];
+        Mat3::new(at(0, 0), at(0, 1), at(0, 2), at(1, 0), at(1, 1), at(1, 2), at(2, 0), at(2, 1), at(2, 2))
+    };
+    let arm = inverse_or_pseudo(&block(0, 0)) * Vec3::new(x[0], x[1], x[2]);
+    let rest = Vec3::new(x[3], x[4], x[5]) - block(3, 0) * arm;
+    let wrist = inverse_or_pseudo(&block(3, 3)) * rest;
     Joints::new(arm.x, arm.y, arm.z, wrist.x, wrist.y, wrist.z)
 }
 
