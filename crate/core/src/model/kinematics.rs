@@ -172,9 +172,17 @@ impl Kinematics {
     /// The 6×6 Jacobian at the wrist centre, rows [v; ω] in the base frame. Its upper-right 3×3 block is
     /// exactly zero because joints 4–6 rotate about axes through the wrist centre.
     pub fn jacobian(&self) -> Jacobian {
-        let mut j = self.jacobian_at(&self.p_wrist_in_base());
-        // z_i × 0 is computed as a difference of equal vectors; make the known zeros exact.
-        j.fixed_view_mut::<3, 3>(0, 3).fill(0.0);
+        let p = self.p_wrist_in_base();
+        let mut j = Jacobian::zeros();
+        for i in 0..DOF {
+            let z = self.z_in_base(i);
+            // Joints 4–6: p − o_i is exactly zero, and so is the block (left as zeros, not computed).
+            if i < 3 {
+                let v = z.cross(&(p - self.origin_in_base(i)));
+                j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
+            }
+            j.fixed_view_mut::<3, 1>(3, i).copy_from(&z);
+        }
         j
     }
 
