@@ -11,10 +11,10 @@ use crate::model::cholesky::Cholesky6;
 use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
 
-/// The 3×3 inverse by cofactors, or the pseudo-inverse when the block is singular to working precision
+/// M⁻¹ b by cofactors (Cramer's rule), or M⁺ b when the block is singular to working precision
 /// (|det M| ≤ 1e-13 ‖M‖³, compared squared so that no square root is taken).
-fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
-    // Cofactors of M; row i of the adjugate is column i of the cofactor matrix.
+fn solve_or_pseudo(m: &Mat3, b: &Vec3) -> Vec3 {
+    // Cofactors of M; M⁻¹ = Cᵀ / det.
     let c00 = m[(1, 1)] * m[(2, 2)] - m[(1, 2)] * m[(2, 1)];
     let c01 = m[(1, 2)] * m[(2, 0)] - m[(1, 0)] * m[(2, 2)];
     let c02 = m[(1, 0)] * m[(2, 1)] - m[(1, 1)] * m[(2, 0)];
@@ -28,9 +28,13 @@ fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
         let c20 = m[(0, 1)] * m[(1, 2)] - m[(0, 2)] * m[(1, 1)];
         let c21 = m[(0, 2)] * m[(1, 0)] - m[(0, 0)] * m[(1, 2)];
         let c22 = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
-        return Mat3::new(c00, c10, c20, c01, c11, c21, c02, c12, c22) * inv_det;
+        return Vec3::new(
+            (c00 * b.x + c10 * b.y + c20 * b.z) * inv_det,
+            (c01 * b.x + c11 * b.y + c21 * b.z) * inv_det,
+            (c02 * b.x + c12 * b.y + c22 * b.z) * inv_det,
+        );
     }
-    pseudo_inverse(m, 1e-9 * scale_squared.sqrt())
+    pseudo_inverse(m, 1e-9 * scale_squared.sqrt()) * b
 }
 
 /// J⁻¹ x using the wrist-centre Jacobian's block structure J = [[Jv_arm, 0], [Jω_arm, Jω_wrist]]:
@@ -45,9 +49,9 @@ pub fn solve_jacobian(d: &Dynamics, x: &Vector6<f64>) -> Joints {
         let at = |r: usize, c: usize| j[(row + r, col + c)];
         Mat3::new(at(0, 0), at(0, 1), at(0, 2), at(1, 0), at(1, 1), at(1, 2), at(2, 0), at(2, 1), at(2, 2))
     };
-    let arm = inverse_or_pseudo(&block(0, 0)) * Vec3::new(x[0], x[1], x[2]);
+    let arm = solve_or_pseudo(&block(0, 0), &Vec3::new(x[0], x[1], x[2]));
     let rest = Vec3::new(x[3], x[4], x[5]) - block(3, 0) * arm;
-    let wrist = inverse_or_pseudo(&block(3, 3)) * rest;
+    let wrist = solve_or_pseudo(&block(3, 3), &rest);
     Joints::new(arm.x, arm.y, arm.z, wrist.x, wrist.y, wrist.z)
 }
 
