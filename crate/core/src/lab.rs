@@ -77,6 +77,8 @@ pub struct Lab {
     algorithms: Algorithms,
     /// The lab's own solution, kept across ticks for the goal's inverse-kinematics solutions.
     own: LabSolution,
+    /// The model at the state of the tick being run, a workspace each tick rewrites.
+    dynamics: Dynamics,
 }
 
 impl Lab {
@@ -106,6 +108,7 @@ impl Lab {
             handler: None,
             own: LabSolution::default(),
             algorithms: Algorithms::default(),
+            dynamics: Dynamics::new(&home, &Joints::zeros(), settings.rotor_inertia),
         };
         lab.reset(None)?;
         Ok(lab)
@@ -259,7 +262,12 @@ impl Lab {
     /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
     fn tick(&mut self) -> bool {
         let settings = &self.settings;
-        let d = Dynamics::with(self.algorithms, &self.state.q, &self.state.dq, settings.rotor_inertia);
+        let (q, dq) = (&self.state.q, &self.state.dq);
+        match self.algorithms {
+            Algorithms::ClosedForm => self.dynamics.update(q, dq, settings.rotor_inertia),
+            Algorithms::Reference => self.dynamics = Dynamics::new_reference(q, dq, settings.rotor_inertia),
+        }
+        let d = &self.dynamics;
         let functions = SingularityFunctions::of(&d.kin);
         let locks = self.locks.update(&functions, &settings.singularity_bound);
         // The blend weights matter only to OpDynamics (the handlers never run in the other modes).
@@ -296,8 +304,7 @@ impl Lab {
                 &mut self.own
             }
         };
-        let tau_commanded = match command(self.mode, &d, target, &Gains::from(settings), &detection, handler)
-        {
+        let tau_commanded = match command(self.mode, d, target, &Gains::from(settings), &detection, handler) {
             Ok(tau) => tau,
             Err(failure) => {
                 self.diverged = true;
@@ -320,12 +327,12 @@ impl Lab {
         // The push spring is an external force: added to what the motors apply, never clamped.
         let applied = match &self.push {
             Some(push) => {
-                let stiffness = stable_push_stiffness(&d, push, settings.push_stiffness, settings.dt());
+                let stiffness = stable_push_stiffness(d, push, settings.push_stiffness, settings.dt());
                 tau + push.torque(&d.kin, &self.state.dq, stiffness)
             }
             None => tau,
         };
-        match integrate(&self.state, &d, &applied, settings.dt()) {
+        match integrate(&self.state, d, &applied, settings.dt()) {
             Ok(next) => {
                 let ratio = tau_commanded.component_div(&settings.torque_limits).abs().max();
                 self.torque_ratio_peak = self.torque_ratio_peak.max(ratio);

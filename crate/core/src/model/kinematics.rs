@@ -91,15 +91,23 @@ impl Kinematics {
         Vec3::new(LINK_A[i], -SIN_ALPHA[i] * LINK_D[i], COS_ALPHA[i] * LINK_D[i])
     }
 
-    /// Forward kinematics of every frame at joint angles `q` \[rad\].
+    /// Forward kinematics of every frame at joint angles `q` \[rad\]. (Not inlined: its callers are
+    /// many, and each inlined copy would carry the frames' initial values.)
+    #[inline(never)]
     pub fn new(q: &Joints) -> Self {
-        let mut sin_q = [0.0; DOF];
-        let mut cos_q = [0.0; DOF];
+        let mut kin =
+            Self { base_from_link: [Transform::identity(); DOF], sin_q: [0.0; DOF], cos_q: [0.0; DOF] };
+        kin.update(q);
+        kin
+    }
+
+    /// `Kinematics::new(q)` written in place (the tick's model is kept, so no frame is copied each tick).
+    pub fn update(&mut self, q: &Joints) {
         for i in 0..DOF {
-            (sin_q[i], cos_q[i]) = sin_cos(q[i]);
+            (self.sin_q[i], self.cos_q[i]) = sin_cos(q[i]);
         }
-        let first = modified_dh(SIN_ALPHA[0], COS_ALPHA[0], LINK_A[0], LINK_D[0], sin_q[0], cos_q[0]);
-        let mut base_from_link = [first; DOF];
+        let (sin_q, cos_q, base_from_link) = (&self.sin_q, &self.cos_q, &mut self.base_from_link);
+        base_from_link[0] = modified_dh(SIN_ALPHA[0], COS_ALPHA[0], LINK_A[0], LINK_D[0], sin_q[0], cos_q[0]);
         for i in 1..DOF {
             let prev = &base_from_link[i - 1];
             let rotation = next_rotation(&prev.rotation, i, sin_q[i], cos_q[i]);
@@ -115,7 +123,6 @@ impl Kinematics {
             let translation = r0 * LINK_A[i] + along_d * LINK_D[i] + prev.translation;
             base_from_link[i] = Transform { rotation, translation };
         }
-        Self { base_from_link, sin_q, cos_q }
     }
 
     /// R03, the orientation of frame 3 in the base frame, at the arm angles `q_arm` = (q1, q2, q3) \[rad\]:

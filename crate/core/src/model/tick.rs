@@ -11,7 +11,7 @@ use super::cholesky::Cholesky6;
 use super::closed_form;
 use super::dynamics::{coriolis_and_gravity, gravity_torque, mass_matrix, mass_matrix_with_rotors};
 use super::kinematics::Kinematics;
-use super::puma560::{DOF, ROTOR_INERTIA};
+use super::puma560::ROTOR_INERTIA;
 use crate::math::{Jacobian, Joints, MassMatrix};
 use nalgebra::{Cholesky, Const, Vector6};
 
@@ -53,19 +53,42 @@ pub struct Dynamics {
 impl Dynamics {
     /// Computes the model at joint angles `q` \[rad\] and rates `dq` [rad/s] from the closed forms;
     /// `rotors` adds G²·Jm to A.
+    #[inline(never)]
     pub fn new(q: &Joints, dq: &Joints, rotors: bool) -> Self {
-        let kin = Kinematics::new(q);
-        let mut a = closed_form::mass_matrix(&kin.sin_q, &kin.cos_q);
+        let identity = MassMatrix::identity();
+        let mut d = Self {
+            q: *q,
+            dq: *dq,
+            kin: Kinematics::new(q),
+            a: identity,
+            a_factor: Factor::Unrolled(Cholesky6::new(&identity).expect("I is positive definite")),
+            b_plus_g: Joints::zeros(),
+            j: Jacobian::zeros(),
+            algorithms: Algorithms::ClosedForm,
+        };
+        d.update(q, dq, rotors);
+        d
+    }
+
+    /// `Dynamics::new(q, dq, rotors)` written in place: the lab keeps the tick's model, so that its frames,
+    /// A and A's factor are written where they are read instead of copied there each tick.
+    #[inline(never)]
+    pub fn update(&mut self, q: &Joints, dq: &Joints, rotors: bool) {
+        self.q = *q;
+        self.dq = *dq;
+        self.kin.update(q);
+        let (s, c) = (&self.kin.sin_q, &self.kin.cos_q);
+        self.a = closed_form::mass_matrix(s, c);
         if rotors {
-            for i in 0..DOF {
-                a[(i, i)] += ROTOR_INERTIA[i];
+            for (i, inertia) in ROTOR_INERTIA.iter().enumerate() {
+                self.a[(i, i)] += inertia;
             }
         }
         // A is symmetric positive definite everywhere (tested over the whole joint range).
-        let a_factor = Factor::Unrolled(Cholesky6::new(&a).expect("A(q) is positive definite"));
-        let b_plus_g = closed_form::coriolis_and_gravity(&kin.sin_q, &kin.cos_q, dq);
-        let j = kin.jacobian();
-        Self { q: *q, dq: *dq, kin, a, a_factor, b_plus_g, j, algorithms: Algorithms::ClosedForm }
+        self.a_factor = Factor::Unrolled(Cholesky6::new(&self.a).expect("A(q) is positive definite"));
+        self.b_plus_g = closed_form::coriolis_and_gravity(s, c, dq);
+        self.j = self.kin.jacobian();
+        self.algorithms = Algorithms::ClosedForm;
     }
 
     /// The same quantities from the general algorithms (CRBA, RNEA, nalgebra's Cholesky): the reference.
