@@ -38,6 +38,8 @@ mod modes;
 mod op_dynamics;
 #[path = "plots.rs"]
 mod plots;
+#[path = "pseudo_inverse.rs"]
+mod pseudo_inverse;
 #[path = "push.rs"]
 mod push;
 #[path = "reference_trajectory.rs"]
@@ -54,6 +56,8 @@ mod settings_table;
 mod share;
 #[path = "simulator.rs"]
 mod simulator;
+#[path = "sin_cos.rs"]
+mod sin_cos;
 #[path = "singularities.rs"]
 mod singularities;
 #[path = "singularity_handling.rs"]

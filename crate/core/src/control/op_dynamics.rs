@@ -5,20 +5,36 @@
 
 use super::detection::{Locks, Weights};
 use super::get_nonsingular_selection::Selection;
-use crate::math::{Joints, Mat3};
+use super::pseudo_inverse::pseudo_inverse;
+use crate::math::{Joints, Mat3, Vec3};
 use crate::model::cholesky::Cholesky6;
 use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
 
-/// The 3×3 inverse, or the pseudo-inverse when the block is singular to working precision.
-fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
-    let scale = m.norm().max(f64::MIN_POSITIVE);
-    if m.determinant().abs() > 1e-13 * scale * scale * scale
-        && let Some(inverse) = m.try_inverse()
-    {
-        return inverse;
+/// M⁻¹ b by cofactors (Cramer's rule), or M⁺ b when the block is singular to working precision
+/// (|det M| ≤ 1e-13 ‖M‖³, compared squared so that no square root is taken).
+fn solve_or_pseudo(m: &Mat3, b: &Vec3) -> Vec3 {
+    // Cofactors of M; M⁻¹ = Cᵀ / det.
+    let c00 = m[(1, 1)] * m[(2, 2)] - m[(1, 2)] * m[(2, 1)];
+    let c01 = m[(1, 2)] * m[(2, 0)] - m[(1, 0)] * m[(2, 2)];
+    let c02 = m[(1, 0)] * m[(2, 1)] - m[(1, 1)] * m[(2, 0)];
+    let det = m[(0, 0)] * c00 + m[(0, 1)] * c01 + m[(0, 2)] * c02;
+    let scale_squared = m.norm_squared().max(f64::MIN_POSITIVE);
+    if det * det > 1e-26 * scale_squared * scale_squared * scale_squared {
+        let inv_det = 1.0 / det;
+        let c10 = m[(0, 2)] * m[(2, 1)] - m[(0, 1)] * m[(2, 2)];
+        let c11 = m[(0, 0)] * m[(2, 2)] - m[(0, 2)] * m[(2, 0)];
+        let c12 = m[(0, 1)] * m[(2, 0)] - m[(0, 0)] * m[(2, 1)];
+        let c20 = m[(0, 1)] * m[(1, 2)] - m[(0, 2)] * m[(1, 1)];
+        let c21 = m[(0, 2)] * m[(1, 0)] - m[(0, 0)] * m[(1, 2)];
+        let c22 = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        return Vec3::new(
+            (c00 * b.x + c10 * b.y + c20 * b.z) * inv_det,
+            (c01 * b.x + c11 * b.y + c21 * b.z) * inv_det,
+            (c02 * b.x + c12 * b.y + c22 * b.z) * inv_det,
+        );
     }
-    m.pseudo_inverse(1e-9 * scale).unwrap_or_else(|_| Mat3::zeros())
+    pseudo_inverse(m, 1e-9 * scale_squared.sqrt()) * b
 }
 
 /// J⁻¹ x using the wrist-centre Jacobian's block structure J = [[Jv_arm, 0], [Jω_arm, Jω_wrist]]:
@@ -27,9 +43,15 @@ fn inverse_or_pseudo(m: &Mat3) -> Mat3 {
 /// plain law makes it.
 pub fn solve_jacobian(d: &Dynamics, x: &Vector6<f64>) -> Joints {
     let j = &d.j;
-    let arm = inverse_or_pseudo(&j.fixed_view::<3, 3>(0, 0).into_owned()) * x.fixed_rows::<3>(0);
-    let rest = x.fixed_rows::<3>(3) - j.fixed_view::<3, 3>(3, 0) * arm;
-    let wrist = inverse_or_pseudo(&j.fixed_view::<3, 3>(3, 3).into_owned()) * rest;
+    // The blocks entry by entry (a view's `into_owned`, like `from_fn`, takes nalgebra's generic iterator
+    // path, which wasm does not inline).
+    let block = |row: usize, col: usize| {
+        let at = |r: usize, c: usize| j[(row + r, col + c)];
+        Mat3::new(at(0, 0), at(0, 1), at(0, 2), at(1, 0), at(1, 1), at(1, 2), at(2, 0), at(2, 1), at(2, 2))
+    };
+    let arm = solve_or_pseudo(&block(0, 0), &Vec3::new(x[0], x[1], x[2]));
+    let rest = Vec3::new(x[3], x[4], x[5]) - block(3, 0) * arm;
+    let wrist = solve_or_pseudo(&block(3, 3), &rest);
     Joints::new(arm.x, arm.y, arm.z, wrist.x, wrist.y, wrist.z)
 }
 
@@ -68,7 +90,7 @@ pub fn reduced_dynamics(d: &Dynamics, selection: &Selection) -> ReducedDynamics 
     let lambda_r = match m.cholesky() {
         Some(factor) => factor.inverse(),
         // J_r lost rank (a combination the selection does not cover): least squares instead.
-        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()),
+        None => pseudo_inverse(&m, 1e-12),
     };
     ReducedDynamics { j_r, lambda_r, a_inv_j_r_t }
 }
@@ -93,7 +115,7 @@ pub fn op_dynamics_singular(
     gamma_0: &Joints,
 ) -> Joints {
     if d.algorithms == Algorithms::ClosedForm {
-        return op_dynamics_singular_shared(d, &TaskInertia::new(d), f_prime, bias, selection, gamma_0);
+        return op_dynamics_singular_shared(d, &mut TaskInertia::new(d), f_prime, bias, selection, gamma_0);
     }
     let ReducedDynamics { j_r, lambda_r, a_inv_j_r_t } = reduced_dynamics(d, selection);
     // (3) Task force in the n′ directions, plus the escape torque projected into the null space.
@@ -109,18 +131,27 @@ pub fn op_dynamics_singular(
 pub struct TaskInertia {
     /// J A⁻¹ Jᵀ [1/kg, m/(kg·m²), 1/(kg·m²)].
     pub lambda_inv: Matrix6<f64>,
+    /// The last law's Γ0 and J A⁻¹ Γ0: the laws of one blend usually share Γ0 (the lab's own escape does
+    /// not depend on the locks), and then solve for it once.
+    escape: Option<(Joints, Vector6<f64>)>,
 }
 
 impl TaskInertia {
-    /// Λ⁻¹ at `d`: six solves with A's factor, then J times them (J's upper-right block is zero).
+    /// Λ⁻¹ at `d` (`Dynamics::lambda_inv`: half solves with A's factor on J's zero block).
     pub fn new(d: &Dynamics) -> Self {
-        let a_inv_j_t = d.solve_a_matrix(&d.j.transpose());
-        // Row i of J A⁻¹Jᵀ: the linear rows (i < 3) see only the arm's three columns of J.
-        let lambda_inv = Matrix6::from_fn(|i, k| {
-            let joints = if i < 3 { 3 } else { 6 };
-            (0..joints).map(|j| d.j[(i, j)] * a_inv_j_t[(j, k)]).sum()
-        });
-        Self { lambda_inv }
+        Self { lambda_inv: d.lambda_inv(), escape: None }
+    }
+
+    /// J A⁻¹ Γ0, solved again only for a Γ0 other than the last one.
+    fn j_a_inv(&mut self, d: &Dynamics, gamma_0: &Joints) -> Vector6<f64> {
+        match self.escape {
+            Some((last, product)) if last == *gamma_0 => product,
+            _ => {
+                let product = d.j * d.solve_a(gamma_0);
+                self.escape = Some((*gamma_0, product));
+                product
+            }
+        }
     }
 }
 
@@ -128,12 +159,13 @@ impl TaskInertia {
 ///
 /// with M = S Λ⁻¹ Sᵀ = J_r A⁻¹ J_rᵀ (so Λ_r = M⁻¹) and y = S (f′ − J̇ q̇ − J A⁻¹ Γ0),
 /// τ = J_rᵀ Λ_r S (f′ − J̇ q̇) + Γ0 − J_rᵀ Λ_r J_r A⁻¹ Γ0 + b + G = Jᵀ Sᵀ (M⁻¹ y) + Γ0 + b + G:
-/// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r. The same algebra, so
-/// the result differs from the reference form only by rounding; a rank-deficient M takes the same
+/// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r, and only S's n′ rows
+/// enter the products (M symmetric, so its upper triangle is computed once). The same algebra, so the
+/// result differs from the reference form only by rounding; a rank-deficient M takes the same
 /// least-squares fallback.
 pub fn op_dynamics_singular_shared(
     d: &Dynamics,
-    task_inertia: &TaskInertia,
+    task_inertia: &mut TaskInertia,
     f_prime: &Vector6<f64>,
     bias: &Vector6<f64>,
     selection: &Selection,
@@ -141,19 +173,29 @@ pub fn op_dynamics_singular_shared(
 ) -> Joints {
     let (s, rows) = (&selection.s, selection.rows);
     // M = S Λ⁻¹ Sᵀ on its n′×n′ block, the identity past it (as in `reduced_dynamics`).
-    let lambda_inv_s_t = task_inertia.lambda_inv * s.transpose();
-    let mut m = s * lambda_inv_s_t;
-    for k in rows..6 {
-        m[(k, k)] = 1.0;
+    let s_rows: [Vector6<f64>; 6] = core::array::from_fn(|a| s.row(a).transpose());
+    let mut m = Matrix6::identity();
+    for b in 0..rows {
+        let lambda_inv_s_b = task_inertia.lambda_inv * s_rows[b];
+        for a in 0..=b {
+            let value = s_rows[a].dot(&lambda_inv_s_b);
+            m[(a, b)] = value;
+            m[(b, a)] = value;
+        }
     }
-    let a_inv_gamma_0 = d.solve_a(gamma_0);
-    let y = s * (f_prime - bias - d.j * a_inv_gamma_0);
+    let x = f_prime - bias - task_inertia.j_a_inv(d, gamma_0);
+    let y = Vector6::from(core::array::from_fn(|a| if a < rows { s_rows[a].dot(&x) } else { 0.0 }));
     let z = match Cholesky6::new(&m) {
         Some(factor) => factor.solve(&y),
         // J_r lost rank (a combination the selection does not cover): least squares instead.
-        None => m.pseudo_inverse(1e-12).unwrap_or_else(|_| Matrix6::zeros()) * y,
+        None => pseudo_inverse(&m, 1e-12) * y,
     };
-    d.j.transpose() * (s.transpose() * z) + gamma_0 + d.b_plus_g
+    // Sᵀ z over the n′ rows (S's rows past n′ are zero).
+    let mut s_t_z = Vector6::zeros();
+    for a in 0..rows {
+        s_t_z += s_rows[a] * z[a];
+    }
+    d.j.transpose() * s_t_z + gamma_0 + d.b_plus_g
 }
 
 /// The blend of the laws of every subset of locks (the lab's improvement on switching at the flags):
