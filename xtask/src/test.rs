@@ -93,9 +93,11 @@ fn cargo(args: &[&str]) -> Command {
     cmd
 }
 
+/// The test files of `folder` through `tests/run.mjs`: node:test with the spec reporter, two files at a
+/// time, the slowest first.
 fn node_tests(folder: &str) -> Command {
     let mut cmd = Command::new("node");
-    cmd.args(["--test", "--test-reporter=spec", "--test-concurrency=1", folder]);
+    cmd.args(["tests/run.mjs", folder]);
     cmd
 }
 
