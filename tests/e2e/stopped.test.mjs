@@ -72,18 +72,27 @@ test('a lost WebGL2 context stops the page with a message', async () => {
 test('a page not ready within 10 s says so over the view, and the message goes once it is ready', async () => {
   const page = await suite.browser.newPage({ viewport: { width: 1280, height: 800 } });
   try {
-    // Hold the wasm module back for 12 s: the page cannot be ready before.
+    // The page's clock is Playwright's, moved on by hand instead of waiting 10 s out (it also runs on by
+    // itself), from a known start: the page's 10 s begin at or after it.
+    const start = Date.parse('2026-12-16T00:00:00Z');
+    await page.clock.install({ time: start });
+    // Hold the wasm module back until released: the page cannot be ready before.
     let release;
     const held = new Promise((r) => { release = r; });
+    let requested;
+    const asked = new Promise((r) => { requested = r; });
     await page.route(/\/puma_lab_bg\.wasm(\?|$)/, async (route) => {
+      requested();
       await held;
       await route.continue();
     });
-    const started = Date.now();
     await page.goto(suite.server.url);
-    await page.waitForSelector('[data-failure]:not([hidden])', { timeout: 15_000 });
-    const waited = Date.now() - started;
-    assert.ok(waited >= 9000, `the message came after ${waited} ms, before 10 s`);
+    await asked;
+    const elapsed = await page.evaluate((t) => Date.now() - t, start);
+    await page.clock.fastForward(Math.max(0, 9000 - elapsed));
+    assert.equal((await failure(page)).shown, false, `a message after ${Math.max(9000, elapsed)} ms, before 10 s`);
+    await page.clock.fastForward(1000 + elapsed);
+    await page.waitForSelector('[data-failure]:not([hidden])', { timeout: 5000 });
     const f = await failure(page);
     assert.match(f.text, /not ready after 10 s \(still loading the simulation module\)/);
     assert.match(f.status, /stopped/i);
