@@ -99,13 +99,14 @@ test('a student\'s code is graded, its report downloads with the card, a plot im
 
 test('code that never returns is cut off per scenario and reported, code that cannot load says so', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    // The shortest limit the page takes: every scenario loops until it, and a fresh Worker follows.
     await page.evaluate(() => {
-      window.labGrade.setScenarioLimit(400);
+      window.labGrade.setScenarioLimit(100);
     });
     await useCode(page, 'export function getEscapeTorque() { for (;;) {} }');
     const framesDuring = await checkAndWait(page);
     assert.ok(framesDuring >= 3, `${framesDuring} frames in 0.5 s while the worker loops`);
-    const timedOut = await page.$$eval('[data-report-card] [data-scenario]', (els) => els.filter((e) => /timed out: the scenario did not finish within 0.4 s/.test(e.textContent)).length);
+    const timedOut = await page.$$eval('[data-report-card] [data-scenario]', (els) => els.filter((e) => /timed out: the scenario did not finish within 0.1 s/.test(e.textContent)).length);
     assert.equal(timedOut, 26, 'every scenario reaches a lock, where getEscapeTorque loops');
     // Watching a scenario where the code never returned does not install it (the page would freeze).
     await page.click('[data-scenario="head-lock"]');
