@@ -35,10 +35,19 @@ test('shortcuts pause, step, reset, switch modes and load scenarios; not while t
     assert.equal(loaded.preset, second.name, `key 2 loads ${second.name}`);
     assert.ok(loaded.time < 1, `from its start (t = ${loaded.time} s)`);
     await page.waitForFunction(() => window.lab.state().time > 0.3);
+    // Back under 0.3 s: the first frame after the key resets to 0 and steps at most 0.1 s. The time is
+    // watched in the page, every frame from before the key on: the lab runs on in real time, so a check
+    // sent after the key could come too late on a loaded machine (the time would be past 0.3 s again).
+    await page.evaluate(() => {
+      window.resetSeen = false;
+      const watch = () => {
+        if (window.lab.state().time < 0.3) window.resetSeen = true;
+        else requestAnimationFrame(watch);
+      };
+      requestAnimationFrame(watch);
+    });
     await page.keyboard.press('r');
-    // Back under 0.3 s: the first frame after the key resets to 0 and steps at most 0.1 s. (Waiting for it
-    // rather than reading the time once, which a loaded machine delays by several 0.1 s frames.)
-    await page.waitForFunction(() => window.lab.state().time < 0.3, null, { timeout: 5000 })
+    await page.waitForFunction(() => window.resetSeen, null, { timeout: 5000 })
       .catch(() => assert.fail('R resets'));
     // Typing in a field does not trigger shortcuts.
     await page.keyboard.press('f');
