@@ -32,8 +32,10 @@ test('the checklist ticks itself step by step, keeps its ticks, and hints on the
     await page.click('[data-preset="head-lock"]');
     await waitStep(page, 3);
     assert.ok((await state(page)).torqueRatioPeak > 1, 'it failed');
-    await page.waitForSelector('[data-torque-over]:not(:empty)');
-    assert.match(await page.textContent('[data-torque-over]'), /^joint \d over its limit: \d+\.\d\d× \(/m, 'the red bar names its joint');
+    // The text as the bar first shows it, read in the page in the same frame (the bar is cleared again
+    // once the torque is back within the limit, which a second round trip can see on a loaded machine).
+    const over = await page.waitForFunction(() => document.querySelector('[data-torque-over]').textContent || false);
+    assert.match(await over.jsonValue(), /^joint \d over its limit: \d+\.\d\d× \(/m, 'the red bar names its joint');
     await screenshot(page, 'guided-3-handling-off');
     // 4: on again, it passes.
     await page.check('[data-setting="singularityHandling"]');
