@@ -234,9 +234,14 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
             &[Need::WasmTarget, Need::WasmBindgen, Need::Npm],
             build,
         ),
-        step("JS API tests (node --test tests/api/)", Counts::Node, &[Need::Npm], node_tests("tests/api/")),
         step(
-            "browser tests (node --test tests/e2e/, headless Chromium)",
+            "JS API tests (node tests/run.mjs tests/api/)",
+            Counts::Node,
+            &[Need::Npm],
+            node_tests("tests/api/"),
+        ),
+        step(
+            "browser tests (node tests/run.mjs tests/e2e/, headless Chromium)",
             Counts::Node,
             &[Need::Npm, Need::Browser],
             e2e,
