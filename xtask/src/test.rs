@@ -93,9 +93,11 @@ fn cargo(args: &[&str]) -> Command {
     cmd
 }
 
+/// The test files of `folder` through `tests/run.mjs`: node:test with the spec reporter, two files at a
+/// time, the slowest first.
 fn node_tests(folder: &str) -> Command {
     let mut cmd = Command::new("node");
-    cmd.args(["--test", "--test-reporter=spec", "--test-concurrency=1", folder]);
+    cmd.args(["tests/run.mjs", folder]);
     cmd
 }
 
@@ -232,9 +234,14 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
             &[Need::WasmTarget, Need::WasmBindgen, Need::Npm],
             build,
         ),
-        step("JS API tests (node --test tests/api/)", Counts::Node, &[Need::Npm], node_tests("tests/api/")),
         step(
-            "browser tests (node --test tests/e2e/, headless Chromium)",
+            "JS API tests (node tests/run.mjs tests/api/)",
+            Counts::Node,
+            &[Need::Npm],
+            node_tests("tests/api/"),
+        ),
+        step(
+            "browser tests (node tests/run.mjs tests/e2e/, headless Chromium)",
             Counts::Node,
             &[Need::Npm, Need::Browser],
             e2e,
