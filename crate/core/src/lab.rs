@@ -265,6 +265,7 @@ impl Lab {
         let (q, dq) = (&self.state.q, &self.state.dq);
         match self.algorithms {
             Algorithms::ClosedForm => self.dynamics.update(q, dq, settings.rotor_inertia),
+            #[cfg(feature = "reference")]
             Algorithms::Reference => self.dynamics = Dynamics::new_reference(q, dq, settings.rotor_inertia),
         }
         let d = &self.dynamics;

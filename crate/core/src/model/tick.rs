@@ -148,6 +148,7 @@ impl Dynamics {
     pub fn lambda_inv(&self) -> Jacobian {
         match &self.a_factor {
             Factor::Unrolled(factor) => factor.j_a_inv_j_t(&self.j),
+            #[cfg(feature = "reference")]
             Factor::Reference(factor) => self.j * factor.solve(&self.j.transpose()),
         }
     }
