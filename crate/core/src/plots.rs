@@ -33,7 +33,7 @@ pub struct PlotSample {
 
 /// The smallest singular value of J at `kin`.
 pub fn sigma_min(kin: &Kinematics) -> f64 {
-    kin.jacobian().singular_values().min()
+    crate::control::pseudo_inverse::singular_values(&kin.jacobian()).min()
 }
 
 impl PlotSample {

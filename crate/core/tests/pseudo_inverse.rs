@@ -6,7 +6,7 @@ mod common;
 
 use common::{Rng, dual_test, max_abs};
 use nalgebra::{DMatrix, DVector, SMatrix};
-use puma_core::control::pseudo_inverse::pseudo_inverse;
+use puma_core::control::pseudo_inverse::{pseudo_inverse, singular_values};
 
 /// A random orthogonal n×n matrix (the Q of a random matrix's QR).
 fn orthogonal(rng: &mut Rng, n: usize) -> DMatrix<f64> {
@@ -79,4 +79,20 @@ fn singular_values_within_the_tolerance_count_as_zero() {
         assert!(p.amax() < 2.0 + 1e-9, "a singular value of 1e-10 was inverted: |M⁺| = {:e}", p.amax());
         assert!(pseudo_inverse(&m, 1e-11).amax() > 1e9, "1e-10 above the tolerance 1e-11 must be inverted");
     }
+}
+
+#[dual_test]
+fn singular_values_come_out_to_relative_precision() {
+    let mut rng = Rng::new(6);
+    for _ in 0..50 {
+        let sigma = [3.0, 1.0, 0.5, 0.2, 1e-3, 1e-9];
+        let mut got: Vec<f64> =
+            singular_values(&with_singular_values(&mut rng, sigma)).iter().copied().collect();
+        got.sort_by(|a, b| b.total_cmp(a));
+        for (g, s) in got.iter().zip(sigma) {
+            // Relative to the largest for the small ones: M itself is rounded at 3e-16 · σ_max.
+            assert!((g - s).abs() < 1e-13 * 3.0 + 1e-12 * s, "σ {s:e} came out as {g:e}");
+        }
+    }
+    assert_eq!(singular_values(&SMatrix::<f64, 3, 3>::zeros()), nalgebra::Vector3::zeros());
 }
