@@ -1,6 +1,6 @@
 //! Pins the tick's `math::sin_cos` (one range reduction for both): within 1 ulp of the platform's sine and
-//! cosine over the joints' range and far beyond, exact at 0, odd and even, and the platform's own values
-//! for huge or non-finite arguments.
+//! cosine over the joints' range and far beyond (huge arguments included), exact at 0, odd and even, NaN
+//! for non-finite arguments.
 
 mod common;
 
@@ -50,14 +50,15 @@ fn within_one_ulp_of_the_platform_sine_and_cosine() {
 }
 
 #[dual_test]
-fn exact_at_zero_symmetric_and_the_platform_beyond_the_reduction() {
+fn exact_at_zero_symmetric_and_within_one_ulp_beyond_the_short_reduction() {
     assert_eq!(sin_cos(0.0), (0.0, 1.0));
     for x in [0.3, 1.2, 2.5, 4.0, 100.0] {
         let (s, c) = sin_cos(x);
         assert_eq!(sin_cos(-x), (-s, c), "odd sine, even cosine at {x}");
     }
     for x in [1e7, -3e12, 1e300] {
-        assert_eq!(sin_cos(x), x.sin_cos(), "beyond 2²⁰·π/2 the platform's reduction: {x}");
+        let ((s, c), (es, ec)) = (sin_cos(x), x.sin_cos());
+        assert!(ulps(s, es) <= 1 && ulps(c, ec) <= 1, "beyond 2²⁰·π/2, the full reduction: {x}");
     }
     let (s, c) = sin_cos(f64::NAN);
     assert!(s.is_nan() && c.is_nan(), "NaN in, NaN out");
