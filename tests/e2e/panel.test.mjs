@@ -250,10 +250,15 @@ test('the A/B switch runs a translucent red arm with handling off from the same 
     const before = await redPixels('ab-off');
     assert.equal(await page.evaluate(() => window.labView.view.comparisonState()), null);
     await page.check('[data-compare]');
+    assert.notEqual(await page.evaluate(() => window.lab.state().preset), 'elbow-wrist');
     await page.click('[data-preset="elbow-wrist"]');
     // On the way the two laws take different paths (both end at the goal: the plain law gets there too,
-    // but only by demanding many times the torque limits).
-    await page.waitForFunction(() => window.lab.state().time > 0.5, null, { timeout: 60_000 });
+    // but only by demanding many times the torque limits). The click is applied in the next frame: until
+    // then the clock is the one since the page loaded, and both arms are still on the same path.
+    await page.waitForFunction(() => {
+      const s = window.lab.state();
+      return s.preset === 'elbow-wrist' && s.time > 0.5;
+    }, null, { timeout: 60_000 });
     const [a0, b0] = await page.evaluate(() => [window.lab.state(), window.labView.view.comparisonState()]);
     assert.ok(b0, 'the comparison runs');
     assert.ok(!a0.q.every((x, i) => Math.abs(x - b0.q[i]) < 1e-3), 'the two arms moved differently');
