@@ -120,7 +120,12 @@ impl Kinematics {
             } else {
                 r2.into_owned()
             };
-            let translation = r0 * LINK_A[i] + along_d * LINK_D[i] + prev.translation;
+            // Frames 5 and 6 (a = d = 0) keep the wrist centre: no products that only add zeros.
+            let translation = if LINK_A[i] == 0.0 && LINK_D[i] == 0.0 {
+                prev.translation
+            } else {
+                r0 * LINK_A[i] + along_d * LINK_D[i] + prev.translation
+            };
             base_from_link[i] = Transform { rotation, translation };
         }
     }
