@@ -47,9 +47,10 @@ def main():
         "",
         "use crate::math::{Jacobian, Joints, MassMatrix};",
         "",
-        "/// L's strict lower triangle (reversed indices, packed by rows, L_ij at i(i−1)/2 + j) and 1/D_i, reading",
-        "/// A's lower triangle; `None` when a pivot is not positive and finite.",
-        "pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {",
+        "/// L's strict lower triangle (reversed indices, packed by rows, L_ij at i(i−1)/2 + j) into `l` and 1/D_i",
+        "/// into `inv_diag`, reading A's lower triangle; false (and `l`, `inv_diag` unchanged) when a pivot is not",
+        "/// positive and finite. Written in place, so that the tick's factor is not copied (a `memory.copy` in wasm).",
+        "pub fn factor(a: &MassMatrix, l: &mut [f64; 15], inv_diag: &mut [f64; 6]) -> bool {",
     ]
     for j in range(N):
         # u_jk = L_jk D_k, shared by the pivot and column j's entries.
@@ -58,7 +59,7 @@ def main():
         terms = "".join(f" - {l(j, k)} * u{j}{k}" for k in range(j))
         lines.append(f"    let p{j} = a[({r(j)}, {r(j)})]{terms};")
         lines.append(f"    if !(p{j} > 0.0 && p{j}.is_finite()) {{")
-        lines.append("        return None;")
+        lines.append("        return false;")
         lines.append("    }")
         lines.append(f"    let d{j} = 1.0 / p{j};")
         for i in range(j + 1, N):
@@ -67,7 +68,7 @@ def main():
             lines.append(f"    let {l(i, j)} = (a[({r(j)}, {r(i)})]{terms}) * d{j};")
     packed = ", ".join(l(i, j) for i in range(N) for j in range(i))
     inv = ", ".join(f"d{j}" for j in range(N))
-    lines += [f"    Some(([{packed}], [{inv}]))", "}", ""]
+    lines += [f"    *l = [{packed}];", f"    *inv_diag = [{inv}];", "    true", "}", ""]
     lines += [
         "/// A⁻¹ x from `factor`'s L and 1/D: L y = x forward, z = D⁻¹ y, then Lᵀ w = z backward (reversed",
         "/// indices).",

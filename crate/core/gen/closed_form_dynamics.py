@@ -169,7 +169,8 @@ def function(name, doc, outputs, args, result_type, build):
         names[f"c{k}"] = f"c[{k}]"
         names[f"qd{k}"] = f"qd[{k}]"
     lines, results, ops = emit(outputs, names)
-    return [*doc, f"pub fn {name}({args}) -> {result_type} {{", *lines, "    " + build(results), "}"], ops
+    returns = "" if result_type == "()" else f" -> {result_type}"
+    return [*doc, f"pub fn {name}({args}){returns} {{", *lines, "    " + build(results), "}"], ops
 
 
 def joints(entries):
@@ -184,12 +185,15 @@ def main():
     b_plus_g = rnea(True, True)
     g = rnea(False, True)
     mass_lines, mass_ops = function(
-        "mass_matrix",
-        ["/// A(q) without rotor inertia [kg·m²], from the sines `s` and cosines `c` of the joint angles."],
+        "write_mass_matrix",
+        [
+            "/// A(q) without rotor inertia [kg·m²], from the sines `s` and cosines `c` of the joint angles, written",
+            "/// into `a` (the tick's A is kept, not copied there: a `memory.copy` in wasm).",
+        ],
         upper,
-        "s: &[f64; DOF], c: &[f64; DOF]",
-        "MassMatrix",
-        lambda e: "let upper = [\n        " + ",\n        ".join(e) + ",\n    ];\n    symmetric(&upper)",
+        "s: &[f64; DOF], c: &[f64; DOF], a: &mut MassMatrix",
+        "()",
+        lambda e: "let upper = [\n        " + ",\n        ".join(e) + ",\n    ];\n    fill_symmetric(a, &upper);",
     )
     bg_lines, bg_ops = function(
         "coriolis_and_gravity",
@@ -224,9 +228,8 @@ def main():
         "use super::puma560::DOF;",
         "use crate::math::{Joints, MassMatrix};",
         "",
-        "/// The symmetric 6×6 matrix whose upper triangle, row by row, is `upper`.",
-        "fn symmetric(upper: &[f64; 21]) -> MassMatrix {",
-        "    let mut a = MassMatrix::zeros();",
+        "/// Writes the symmetric 6×6 matrix whose upper triangle, row by row, is `upper` into `a`.",
+        "fn fill_symmetric(a: &mut MassMatrix, upper: &[f64; 21]) {",
         "    let mut k = 0;",
         "    for i in 0..DOF {",
         "        for j in i..DOF {",
@@ -235,6 +238,12 @@ def main():
         "            k += 1;",
         "        }",
         "    }",
+        "}",
+        "",
+        "/// A(q) without rotor inertia [kg·m²], from the sines `s` and cosines `c` of the joint angles.",
+        "pub fn mass_matrix(s: &[f64; DOF], c: &[f64; DOF]) -> MassMatrix {",
+        "    let mut a = MassMatrix::zeros();",
+        "    write_mass_matrix(s, c, &mut a);",
         "    a",
         "}",
         "",

@@ -19,7 +19,14 @@ impl Cholesky6 {
     /// Factors the symmetric matrix `a` (its lower triangle is read); `None` when it is not positive
     /// definite (a pivot ≤ 0 or not finite).
     pub fn new(a: &MassMatrix) -> Option<Self> {
-        factor(a).map(|(l, inv_diag)| Self { l, inv_diag })
+        let mut factored = Self { l: [0.0; 15], inv_diag: [0.0; 6] };
+        factored.refactor(a).then_some(factored)
+    }
+
+    /// `Cholesky6::new(a)` written in place (the tick's factor is kept, not copied there each tick);
+    /// false, and the factor unchanged, when `a` is not positive definite.
+    pub fn refactor(&mut self, a: &MassMatrix) -> bool {
+        factor(a, &mut self.l, &mut self.inv_diag)
     }
 
     /// A⁻¹ x = U⁻ᵀ D⁻¹ U⁻¹ x: two triangular solves and a scaling.

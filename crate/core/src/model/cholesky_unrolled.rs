@@ -9,12 +9,13 @@
 
 use crate::math::{Jacobian, Joints, MassMatrix};
 
-/// L's strict lower triangle (reversed indices, packed by rows, L_ij at i(i−1)/2 + j) and 1/D_i, reading
-/// A's lower triangle; `None` when a pivot is not positive and finite.
-pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {
+/// L's strict lower triangle (reversed indices, packed by rows, L_ij at i(i−1)/2 + j) into `l` and 1/D_i
+/// into `inv_diag`, reading A's lower triangle; false (and `l`, `inv_diag` unchanged) when a pivot is not
+/// positive and finite. Written in place, so that the tick's factor is not copied (a `memory.copy` in wasm).
+pub fn factor(a: &MassMatrix, l: &mut [f64; 15], inv_diag: &mut [f64; 6]) -> bool {
     let p0 = a[(5, 5)];
     if !(p0 > 0.0 && p0.is_finite()) {
-        return None;
+        return false;
     }
     let d0 = 1.0 / p0;
     let l10 = (a[(5, 4)]) * d0;
@@ -25,7 +26,7 @@ pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {
     let u10 = l10 * p0;
     let p1 = a[(4, 4)] - l10 * u10;
     if !(p1 > 0.0 && p1.is_finite()) {
-        return None;
+        return false;
     }
     let d1 = 1.0 / p1;
     let l21 = (a[(4, 3)] - l20 * u10) * d1;
@@ -36,7 +37,7 @@ pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {
     let u21 = l21 * p1;
     let p2 = a[(3, 3)] - l20 * u20 - l21 * u21;
     if !(p2 > 0.0 && p2.is_finite()) {
-        return None;
+        return false;
     }
     let d2 = 1.0 / p2;
     let l32 = (a[(3, 2)] - l30 * u20 - l31 * u21) * d2;
@@ -47,7 +48,7 @@ pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {
     let u32 = l32 * p2;
     let p3 = a[(2, 2)] - l30 * u30 - l31 * u31 - l32 * u32;
     if !(p3 > 0.0 && p3.is_finite()) {
-        return None;
+        return false;
     }
     let d3 = 1.0 / p3;
     let l43 = (a[(2, 1)] - l40 * u30 - l41 * u31 - l42 * u32) * d3;
@@ -58,7 +59,7 @@ pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {
     let u43 = l43 * p3;
     let p4 = a[(1, 1)] - l40 * u40 - l41 * u41 - l42 * u42 - l43 * u43;
     if !(p4 > 0.0 && p4.is_finite()) {
-        return None;
+        return false;
     }
     let d4 = 1.0 / p4;
     let l54 = (a[(1, 0)] - l50 * u40 - l51 * u41 - l52 * u42 - l53 * u43) * d4;
@@ -69,10 +70,12 @@ pub fn factor(a: &MassMatrix) -> Option<([f64; 15], [f64; 6])> {
     let u54 = l54 * p4;
     let p5 = a[(0, 0)] - l50 * u50 - l51 * u51 - l52 * u52 - l53 * u53 - l54 * u54;
     if !(p5 > 0.0 && p5.is_finite()) {
-        return None;
+        return false;
     }
     let d5 = 1.0 / p5;
-    Some(([l10, l20, l21, l30, l31, l32, l40, l41, l42, l43, l50, l51, l52, l53, l54], [d0, d1, d2, d3, d4, d5]))
+    *l = [l10, l20, l21, l30, l31, l32, l40, l41, l42, l43, l50, l51, l52, l53, l54];
+    *inv_diag = [d0, d1, d2, d3, d4, d5];
+    true
 }
 
 /// A⁻¹ x from `factor`'s L and 1/D: L y = x forward, z = D⁻¹ y, then Lᵀ w = z backward (reversed

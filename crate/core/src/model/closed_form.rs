@@ -14,9 +14,8 @@
 use super::puma560::DOF;
 use crate::math::{Joints, MassMatrix};
 
-/// The symmetric 6×6 matrix whose upper triangle, row by row, is `upper`.
-fn symmetric(upper: &[f64; 21]) -> MassMatrix {
-    let mut a = MassMatrix::zeros();
+/// Writes the symmetric 6×6 matrix whose upper triangle, row by row, is `upper` into `a`.
+fn fill_symmetric(a: &mut MassMatrix, upper: &[f64; 21]) {
     let mut k = 0;
     for i in 0..DOF {
         for j in i..DOF {
@@ -25,11 +24,18 @@ fn symmetric(upper: &[f64; 21]) -> MassMatrix {
             k += 1;
         }
     }
-    a
 }
 
 /// A(q) without rotor inertia [kg·m²], from the sines `s` and cosines `c` of the joint angles.
 pub fn mass_matrix(s: &[f64; DOF], c: &[f64; DOF]) -> MassMatrix {
+    let mut a = MassMatrix::zeros();
+    write_mass_matrix(s, c, &mut a);
+    a
+}
+
+/// A(q) without rotor inertia [kg·m²], from the sines `s` and cosines `c` of the joint angles, written
+/// into `a` (the tick's A is kept, not copied there: a `memory.copy` in wasm).
+pub fn write_mass_matrix(s: &[f64; DOF], c: &[f64; DOF], a: &mut MassMatrix) {
     let t0 = 0.00288 * s[4];
     let t1 = s[3] * t0;
     let t2 = 0.0672 + t1;
@@ -128,7 +134,7 @@ pub fn mass_matrix(s: &[f64; DOF], c: &[f64; DOF]) -> MassMatrix {
         0.0,
         4e-05,
     ];
-    symmetric(&upper)
+    fill_symmetric(a, &upper);
 }
 
 /// b(q, q̇) + G(q) [N·m], from the sines `s`, cosines `c` and rates `qd` [rad/s].

@@ -84,14 +84,21 @@ impl Dynamics {
         self.dq = *dq;
         self.kin.update(q);
         let (s, c) = (&self.kin.sin_q, &self.kin.cos_q);
-        self.a = closed_form::mass_matrix(s, c);
+        closed_form::write_mass_matrix(s, c, &mut self.a);
         if rotors {
             for (i, inertia) in ROTOR_INERTIA.iter().enumerate() {
                 self.a[(i, i)] += inertia;
             }
         }
         // A is symmetric positive definite everywhere (tested over the whole joint range).
-        self.a_factor = Factor::Unrolled(Cholesky6::new(&self.a).expect("A(q) is positive definite"));
+        let factored = match &mut self.a_factor {
+            Factor::Unrolled(factor) => factor.refactor(&self.a),
+            #[cfg(feature = "reference")]
+            Factor::Reference(_) => {
+                Cholesky6::new(&self.a).map(|factor| self.a_factor = Factor::Unrolled(factor)).is_some()
+            }
+        };
+        assert!(factored, "A(q) is positive definite");
         self.b_plus_g = closed_form::coriolis_and_gravity(s, c, dq);
         self.j = self.kin.jacobian();
         self.algorithms = Algorithms::ClosedForm;
