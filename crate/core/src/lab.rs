@@ -251,16 +251,20 @@ impl Lab {
                 max: f64::from(MAX_STEP_TICKS),
             });
         }
+        // The gains of these ticks, built once: the settings cannot change while they run (and building
+        // them each tick was a `memory.copy` of the settings' gain fields in wasm).
+        let gains = Gains::from(&self.settings);
         for done in 0..ticks {
-            if self.diverged || !self.tick() {
+            if self.diverged || !self.tick(&gains) {
                 return Ok(done);
             }
         }
         Ok(ticks)
     }
 
-    /// One servo tick: model, detection, control, actuation, integration. False when it diverged.
-    fn tick(&mut self) -> bool {
+    /// One servo tick with `gains` (`Gains::from(&self.settings)`): model, detection, control, actuation,
+    /// integration. False when it diverged.
+    fn tick(&mut self, gains: &Gains) -> bool {
         let settings = &self.settings;
         let (q, dq) = (&self.state.q, &self.state.dq);
         match self.algorithms {
@@ -305,7 +309,7 @@ impl Lab {
                 &mut self.own
             }
         };
-        let tau_commanded = match command(self.mode, d, target, &Gains::from(settings), &detection, handler) {
+        let tau_commanded = match command(self.mode, d, target, gains, &detection, handler) {
             Ok(tau) => tau,
             Err(failure) => {
                 self.diverged = true;
@@ -337,7 +341,8 @@ impl Lab {
             Ok(next) => {
                 let ratio = tau_commanded.component_div(&settings.torque_limits).abs().max();
                 self.torque_ratio_peak = self.torque_ratio_peak.max(ratio);
-                self.state = next;
+                // Field by field: the whole state at once is a `memory.copy` in wasm.
+                (self.state.q, self.state.dq, self.state.time) = (next.q, next.dq, next.time);
                 self.locks = locks;
                 self.tau = tau;
                 self.tau_commanded = tau_commanded;
