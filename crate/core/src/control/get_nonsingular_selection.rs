@@ -49,15 +49,16 @@ pub fn get_nonsingular_selection(kin: &Kinematics, locks: &Locks) -> Selection {
     } else {
         ([Vec3::x(), Vec3::y(), Vec3::z()], 3)
     };
-    let mut s = Matrix6::zeros();
-    let mut row = 0;
+    // Built where it is returned (a finished matrix moved into the result is a `memory.copy` in wasm).
+    let mut selection = Selection { s: Matrix6::zeros(), rows: 0 };
+    let (s, row) = (&mut selection.s, &mut selection.rows);
     for v in &linear.0[..linear.1] {
-        s.fixed_view_mut::<1, 3>(row, 0).copy_from(&v.transpose());
-        row += 1;
+        s.fixed_view_mut::<1, 3>(*row, 0).copy_from(&v.transpose());
+        *row += 1;
     }
     for w in &angular.0[..angular.1] {
-        s.fixed_view_mut::<1, 3>(row, 3).copy_from(&w.transpose());
-        row += 1;
+        s.fixed_view_mut::<1, 3>(*row, 3).copy_from(&w.transpose());
+        *row += 1;
     }
-    Selection { s, rows: row }
+    selection
 }

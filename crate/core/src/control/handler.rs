@@ -137,7 +137,12 @@ fn singular_law<H: SingularityHandler + ?Sized>(
     locks: &Locks,
     task_inertia: &mut Option<TaskInertia>,
 ) -> Result<Joints, HandlerError> {
-    let selection = handler.selection(input, locks)?;
+    // Read where it was returned (moving it out of the `Result` is a `memory.copy` in wasm).
+    let selection = handler.selection(input, locks);
+    let selection = match &selection {
+        Ok(selection) => selection,
+        Err(error) => return Err(error.clone()),
+    };
     let gamma_0 = handler.escape_torque(input, f_prime, locks)?;
     let f_prime = if input.velocity_saturated {
         op_goto_selected(input.dx, &input.d.twist(), &input.gains.op, &selection.s)
@@ -148,11 +153,11 @@ fn singular_law<H: SingularityHandler + ?Sized>(
     Ok(match d.algorithms {
         Algorithms::ClosedForm => {
             let task_inertia = task_inertia.get_or_insert_with(|| TaskInertia::new(d));
-            op_dynamics_singular_shared(d, task_inertia, &f_prime, bias, &selection, &gamma_0)
+            op_dynamics_singular_shared(d, task_inertia, &f_prime, bias, selection, &gamma_0)
         }
         #[cfg(feature = "reference")]
         Algorithms::Reference => {
-            super::op_dynamics::op_dynamics_singular(d, &f_prime, bias, &selection, &gamma_0)
+            super::op_dynamics::op_dynamics_singular(d, &f_prime, bias, selection, &gamma_0)
         }
     })
 }
