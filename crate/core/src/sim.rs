@@ -36,7 +36,10 @@ pub const ABSURD_TORQUE_RATIO: f64 = 1e4;
 /// the tick would reach \[s\].
 pub fn check_command(tau_commanded: &Joints, limits: &Joints, time: f64) -> Result<(), Divergence> {
     for i in 0..DOF {
-        let ceiling = ABSURD_TORQUE_RATIO * limits[i].max(TORQUE_LIMITS[i]);
+        // `limits[i].max(TORQUE_LIMITS[i])` as a comparison (the same value, NaN included, as the constant is
+        // a number): `f64::max` is a call to `fmax` in wasm.
+        let larger = if limits[i] > TORQUE_LIMITS[i] { limits[i] } else { TORQUE_LIMITS[i] };
+        let ceiling = ABSURD_TORQUE_RATIO * larger;
         let tau = tau_commanded[i];
         if tau.is_nan() || tau.abs() > ceiling {
             return Err(Divergence {
@@ -55,7 +58,8 @@ pub fn check_command(tau_commanded: &Joints, limits: &Joints, time: f64) -> Resu
 /// The torque of the joint stops: a critically damped spring beyond each limit, scaled by the joint's
 /// own inertia A_ii so that every joint's stop has the same natural frequency [N·m].
 pub fn joint_stop_torque(state: &State, a: &MassMatrix, servo_rate: f64) -> Joints {
-    let omega = STOP_FREQUENCY.min(0.3 * servo_rate);
+    // `STOP_FREQUENCY.min(0.3 * servo_rate)` without the call to `fmin` it is in wasm.
+    let omega = if 0.3 * servo_rate < STOP_FREQUENCY { 0.3 * servo_rate } else { STOP_FREQUENCY };
     // `core::array::from_fn`, not nalgebra's `from_fn`, whose generic iterator path is not inlined in wasm.
     Joints::from(core::array::from_fn(|i| {
         let (q, dq) = (state.q[i], state.dq[i]);

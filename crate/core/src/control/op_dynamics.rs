@@ -19,7 +19,10 @@ fn solve_or_pseudo(m: &Mat3, b: &Vec3) -> Vec3 {
     let c01 = m[(1, 2)] * m[(2, 0)] - m[(1, 0)] * m[(2, 2)];
     let c02 = m[(1, 0)] * m[(2, 1)] - m[(1, 1)] * m[(2, 0)];
     let det = m[(0, 0)] * c00 + m[(0, 1)] * c01 + m[(0, 2)] * c02;
-    let scale_squared = m.norm_squared().max(f64::MIN_POSITIVE);
+    // `.max(f64::MIN_POSITIVE)` as a comparison (the same value, NaN included): `f64::max` is a call to
+    // `fmax` in wasm.
+    let norm_squared = m.norm_squared();
+    let scale_squared = if norm_squared > f64::MIN_POSITIVE { norm_squared } else { f64::MIN_POSITIVE };
     if det * det > 1e-26 * scale_squared * scale_squared * scale_squared {
         let inv_det = 1.0 / det;
         let c10 = m[(0, 2)] * m[(2, 1)] - m[(0, 1)] * m[(2, 2)];
