@@ -341,8 +341,10 @@ impl Lab {
             Ok(next) => {
                 let ratio = tau_commanded.component_div(&settings.torque_limits).abs().max();
                 self.torque_ratio_peak = self.torque_ratio_peak.max(ratio);
-                // Field by field: the whole state at once is a `memory.copy` in wasm.
-                (self.state.q, self.state.dq, self.state.time) = (next.q, next.dq, next.time);
+                // Field by field: the whole state at once is a `memory.copy` in wasm. (Every field named, so
+                // a field added to `State` fails to compile here rather than being left behind.)
+                let State { q, dq, time } = next;
+                (self.state.q, self.state.dq, self.state.time) = (q, dq, time);
                 self.locks = locks;
                 self.tau = tau;
                 self.tau_commanded = tau_commanded;
