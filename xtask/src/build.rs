@@ -13,13 +13,13 @@ use std::time::Instant;
 struct Module {
     /// The name the loader and the size line use.
     name: &'static str,
-    /// The crate feature that selects the renderer (`crate/web/Cargo.toml`); none for the API alone.
-    feature: Option<&'static str>,
+    /// Its crate in crate/modules/: puma-lab with the module's features (the renderer, or none).
+    package: &'static str,
     /// Where it goes, under web/pkg/.
     dir: &'static str,
     /// Its download budget, wasm + JS glue gzip, in KiB.
     budget_kib: f64,
-    /// The cargo profile (Cargo.toml): each module has its own (a cdylib's file carries no feature hash).
+    /// The cargo profile (Cargo.toml). Modules of one profile share their dependencies' builds.
     profile: &'static str,
     /// The wasm-opt level, chosen by measured size and speed (README, "Download size").
     opt_level: &'static str,
@@ -34,21 +34,28 @@ struct Module {
 const MODULES: [Module; 3] = [
     Module {
         name: "webgpu",
-        feature: Some("render-webgpu"),
+        package: "puma-lab-webgpu",
         dir: "webgpu",
         budget_kib: 250.0,
-        profile: "page-webgpu",
+        profile: "page",
         opt_level: "-O1",
     },
     Module {
         name: "webgl2",
-        feature: Some("render-webgl2"),
+        package: "puma-lab-webgl2",
         dir: "webgl2",
         budget_kib: 1000.0,
         profile: "page",
         opt_level: "-O1",
     },
-    Module { name: "api", feature: None, dir: "", budget_kib: 120.0, profile: "api", opt_level: "-Oz" },
+    Module {
+        name: "api",
+        package: "puma-lab-api",
+        dir: "",
+        budget_kib: 120.0,
+        profile: "page",
+        opt_level: "-Oz",
+    },
 ];
 
 /// FNV-1a, 64 bits: the content hash of a served file. `cargo xtask serve` computes the same one for its
@@ -194,10 +201,10 @@ fn size(dir: &Path) -> Result<Size, String> {
 /// switches a lab to them (`tests/bench/tick.mjs`), built apart, into target/bench-pkg/.
 const BENCH_MODULE: Module = Module {
     name: "api-reference",
-    feature: Some("reference"),
+    package: "puma-lab-bench",
     dir: "",
     budget_kib: f64::INFINITY,
-    profile: "api-reference",
+    profile: "page",
     opt_level: "-Oz",
 };
 
@@ -216,26 +223,52 @@ pub fn build_bench_module() -> Result<PathBuf, String> {
     Ok(out)
 }
 
+/// What `out`'s files for `module` were made from, and what they are: the content hash of cargo's module
+/// (`input`), the wasm-opt level, this xtask's modification time (which stands for the steps), and the
+/// content hashes of the files in `out` that those steps wrote.
+fn stamp(module: &Module, input: &Path, out: &Path) -> Result<String, String> {
+    let hash = |path: &Path| std::fs::read(path).map(|bytes| content_hash(&bytes)).map_err(|e| io(path, e));
+    let xtask = std::env::current_exe().and_then(std::fs::metadata).and_then(|m| m.modified()).ok();
+    let mut text = format!("{} {} {xtask:?} {}\n", hash(input)?, module.opt_level, out.display());
+    for name in ["puma_lab_bg.wasm", "puma_lab.js"] {
+        text.push_str(&format!("{name} {}\n", hash(&out.join(name))?));
+    }
+    Ok(text)
+}
+
 /// Builds one module's crate, runs wasm-bindgen into `out`, and wasm-opt on the result.
 fn build_module(root: &Path, module: &Module, wasm_opt: &Path, out: &Path) -> Result<(), String> {
     let started = Instant::now();
     println!("xtask: building the {} module for wasm32 (profile {})", module.name, module.profile);
-    let mut cargo = Command::new("cargo");
-    cargo
-        .args(["build", "--package", "puma-lab", "--lib", "--target", "wasm32-unknown-unknown", "--profile"])
+    // One package per cargo run: packages built together would have their features unified.
+    run(Command::new("cargo")
+        .args([
+            "build",
+            "--package",
+            module.package,
+            "--lib",
+            "--target",
+            "wasm32-unknown-unknown",
+            "--profile",
+        ])
         .arg(module.profile)
-        .arg("--no-default-features");
-    if let Some(feature) = module.feature {
-        cargo.args(["--features", feature]);
-    }
-    run(cargo.current_dir(root))?;
+        .current_dir(root))?;
     std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
-    // Cargo keeps each feature set's artifact apart in target/; this is the one it has just linked.
     let input = std::env::var_os("CARGO_TARGET_DIR")
         .map_or_else(|| root.join("target"), PathBuf::from)
         .join("wasm32-unknown-unknown")
         .join(module.profile)
-        .join("puma_lab.wasm");
+        .join(format!("{}.wasm", module.package.replace('-', "_")));
+    // The steps after cargo rewrite `out` from cargo's module alone: skip them when the module, the steps
+    // (this xtask) and their last outputs are unchanged.
+    let stamp_path = root.join("target/module-stamps").join(module.name);
+    if std::fs::read_to_string(&stamp_path)
+        .is_ok_and(|text| stamp(module, &input, out).is_ok_and(|now| now == text))
+    {
+        println!("xtask: the {} module is unchanged since the last build", module.name);
+        return Ok(());
+    }
+    let _ = std::fs::remove_file(&stamp_path);
     run(Command::new(setup::cargo_bin().join("wasm-bindgen"))
         .args(["--target", "web", "--out-name", "puma_lab", "--out-dir"])
         .arg(out)
@@ -255,6 +288,8 @@ fn build_module(root: &Path, module: &Module, wasm_opt: &Path, out: &Path) -> Re
     optimise(wasm_opt, module.opt_level, &features, &out.join("puma_lab_bg.wasm"), &cache)?;
     crate::imports::shorten(&out.join("puma_lab_bg.wasm"), &out.join("puma_lab.js"))?;
     minify_glue(root, out)?;
+    std::fs::create_dir_all(root.join("target/module-stamps")).map_err(|e| io(&stamp_path, e))?;
+    std::fs::write(&stamp_path, stamp(module, &input, out)?).map_err(|e| io(&stamp_path, e))?;
     println!("xtask: the {} module: {:.1} s", module.name, started.elapsed().as_secs_f64());
     Ok(())
 }
@@ -341,4 +376,34 @@ fn write_module_table(pkg: &Path, dirs: &[PathBuf]) -> Result<(), String> {
     }
     text.push_str("};\n");
     std::fs::write(pkg.join("modules.js"), text).map_err(|e| format!("web/pkg/modules.js: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The stamp changes with cargo's module and with each output file, so that a module is skipped only
+    /// when nothing it is made of or makes has changed.
+    #[test]
+    fn stamp_follows_the_input_and_the_outputs() {
+        let dir = std::env::temp_dir().join(format!("xtask-stamp-{}", std::process::id()));
+        let out = dir.join("out");
+        std::fs::create_dir_all(&out).unwrap();
+        let input = dir.join("module.wasm");
+        let write = |path: &Path, text: &str| std::fs::write(path, text).unwrap();
+        write(&input, "module 1");
+        write(&out.join("puma_lab_bg.wasm"), "wasm 1");
+        write(&out.join("puma_lab.js"), "js 1");
+        let module = &MODULES[2];
+        let first = stamp(module, &input, &out).unwrap();
+        assert_eq!(stamp(module, &input, &out).unwrap(), first);
+        write(&input, "module 2");
+        let second = stamp(module, &input, &out).unwrap();
+        assert_ne!(second, first);
+        write(&out.join("puma_lab.js"), "js 2");
+        assert_ne!(stamp(module, &input, &out).unwrap(), second);
+        std::fs::remove_file(out.join("puma_lab_bg.wasm")).unwrap();
+        assert!(stamp(module, &input, &out).is_err(), "a missing output is never up to date");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

@@ -97,18 +97,25 @@ pub fn wasm_bindgen_cli() -> Result<(), String> {
     // No --locked: the CLI's own lock file pins a webpki-roots that this registry does not have.
     // Only the two programs the project runs, and no TLS (rustls and ring, which only a WebDriver over
     // https would need; the tests run in Node): 4.4 min of CPU instead of 5.5 for a plain install, cold here.
-    run(Command::new("cargo").args([
-        "install",
-        "wasm-bindgen-cli",
-        "--version",
-        &version,
-        "--force",
-        "--no-default-features",
-        "--bin",
-        "wasm-bindgen",
-        "--bin",
-        "wasm-bindgen-test-runner",
-    ]))
+    // Unoptimised (opt-level 0, no debug info): 1.4 min of CPU instead of 4.4 (opt-level 1: 3.6; 1 for
+    // walrus, wasmparser, hashbrown and the CLI's support crate, 0 for the rest: 2.8), for a wasm-bindgen
+    // that takes 1.3 s instead of 0.4 on the WebGL2 module and 12 s instead of 6 for the wasm tests' runs
+    // (2026-12-17). On a fresh machine the install runs beside the first checks, whose cores it takes.
+    run(Command::new("cargo")
+        .env("CARGO_PROFILE_RELEASE_OPT_LEVEL", "0")
+        .env("CARGO_PROFILE_RELEASE_DEBUG", "0")
+        .args([
+            "install",
+            "wasm-bindgen-cli",
+            "--version",
+            &version,
+            "--force",
+            "--no-default-features",
+            "--bin",
+            "wasm-bindgen",
+            "--bin",
+            "wasm-bindgen-test-runner",
+        ]))
 }
 
 /// The npm packages of tests/ (playwright-core, pngjs, binaryen, and CodeMirror with esbuild for the code

@@ -4,9 +4,9 @@ use crate::root;
 use crate::setup;
 use std::io::{BufRead, BufReader};
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
 use std::thread::JoinHandle;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// How a step's output is counted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -51,6 +51,72 @@ fn count_line(kind: Counts, line: &str, tally: &mut Tally) {
     }
 }
 
+/// Clock ticks of /proc's times: USER_HZ, which Linux reports as 100 on every architecture it runs on.
+const TICKS_PER_SECOND: f64 = 100.0;
+
+/// The fields of `/proc/PID/stat` after the command name (which is in parentheses and may hold spaces):
+/// the state first, then utime, stime, cutime and cstime at 11 to 14. None off Linux.
+fn proc_stat(pid: &str) -> Option<Vec<String>> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    Some(stat.rsplit_once(") ")?.1.split_whitespace().map(str::to_string).collect())
+}
+
+/// The seconds of the clock-tick fields `at` of `fields`, summed.
+fn seconds_of(fields: &[String], at: &[usize]) -> Option<f64> {
+    let ticks: Option<f64> = at.iter().map(|&i| fields.get(i)?.parse::<f64>().ok()).sum();
+    Some(ticks? / TICKS_PER_SECOND)
+}
+
+/// CPU seconds (user + system) of this process's children that have ended.
+fn children_cpu_seconds() -> Option<f64> {
+    seconds_of(&proc_stat("self")?, &[13, 14])
+}
+
+/// Waits for `child`; returns whether it succeeded and the CPU seconds (user + system) that it and the
+/// descendants it waited for used, which on a shared machine says more than the wall time. They are read
+/// from the ended child before it is reaped (Linux; None elsewhere).
+fn wait_with_cpu(child: &mut Child) -> (bool, Option<f64>) {
+    let pid = child.id().to_string();
+    let mut cpu = None;
+    while let Some(fields) = proc_stat(&pid) {
+        if fields.first().is_some_and(|state| state == "Z") {
+            cpu = seconds_of(&fields, &[11, 12, 13, 14]);
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    (child.wait().is_ok_and(|s| s.success()), cpu)
+}
+
+/// How one step ended.
+struct Outcome {
+    ok: bool,
+    tally: Tally,
+    seconds: f64,
+    cpu: Option<f64>,
+}
+
+/// Prints a step's last line and adds its counts to `total`; `how` says how it ran when not in its turn.
+fn report(name: &str, kind: Counts, mut outcome: Outcome, how: &str, total: &mut Tally) -> bool {
+    let tally = &mut outcome.tally;
+    if kind == Counts::Check {
+        if outcome.ok { tally.passed = 1 } else { tally.failed = 1 }
+    } else if !outcome.ok && tally.failed == 0 {
+        tally.failed = 1; // failed before or outside any test (a build error, a crash)
+    }
+    let cpu = outcome.cpu.map_or_else(String::new, |cpu| format!(", CPU {cpu:.0} s"));
+    println!(
+        "<== {name}: {} in {:.1} s{cpu}{how} ({} passed, {} failed)",
+        if outcome.ok { "ok" } else { "FAILED" },
+        outcome.seconds,
+        tally.passed,
+        tally.failed
+    );
+    total.passed += tally.passed;
+    total.failed += tally.failed;
+    outcome.ok
+}
+
 /// Runs one step, echoing its output and counting its tests. Returns whether it succeeded.
 fn step(name: &str, kind: Counts, cmd: &mut Command, total: &mut Tally) -> bool {
     println!("\n==> {name}");
@@ -69,22 +135,42 @@ fn step(name: &str, kind: Counts, cmd: &mut Command, total: &mut Tally) -> bool 
         println!("{line}");
         count_line(kind, &line, &mut tally);
     }
-    let ok = child.wait().is_ok_and(|s| s.success());
-    let seconds = started.elapsed().as_secs_f64();
-    if kind == Counts::Check {
-        if ok { tally.passed = 1 } else { tally.failed = 1 }
-    } else if !ok && tally.failed == 0 {
-        tally.failed = 1; // failed before or outside any test (a build error, a crash)
+    let (ok, cpu) = wait_with_cpu(&mut child);
+    report(name, kind, Outcome { ok, tally, seconds: started.elapsed().as_secs_f64(), cpu }, "", total)
+}
+
+/// A step started before its turn, in the background, with its output (stdout and stderr) going to `log`.
+struct Early {
+    log: PathBuf,
+    handle: JoinHandle<(bool, f64, Option<f64>)>,
+}
+
+impl Early {
+    fn start(mut cmd: Command, log: PathBuf) -> Result<Self, String> {
+        let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+        let err = file.try_clone().map_err(|e| format!("{}: {e}", log.display()))?;
+        cmd.current_dir(root()).env("PATH", setup::path_with_cargo_bin()).stdout(file).stderr(err);
+        let started = Instant::now();
+        let mut child = cmd.spawn().map_err(|e| e.to_string())?;
+        let handle = std::thread::spawn(move || {
+            let (ok, cpu) = wait_with_cpu(&mut child);
+            (ok, started.elapsed().as_secs_f64(), cpu)
+        });
+        Ok(Self { log, handle })
     }
-    println!(
-        "<== {name}: {} in {seconds:.1} s ({} passed, {} failed)",
-        if ok { "ok" } else { "FAILED" },
-        tally.passed,
-        tally.failed
-    );
-    total.passed += tally.passed;
-    total.failed += tally.failed;
-    ok
+
+    /// Waits for it, echoes its output and reports it in its turn.
+    fn finish(self, name: &str, kind: Counts, total: &mut Tally) -> bool {
+        println!("\n==> {name}");
+        let (ok, seconds, cpu) = self.handle.join().unwrap_or((false, 0.0, None));
+        let mut tally = Tally::default();
+        for line in std::fs::read_to_string(&self.log).unwrap_or_default().lines() {
+            println!("{line}");
+            count_line(kind, line, &mut tally);
+        }
+        let how = ", started early, beside the steps before it";
+        report(name, kind, Outcome { ok, tally, seconds, cpu }, how, total)
+    }
 }
 
 fn cargo(args: &[&str]) -> Command {
@@ -142,6 +228,8 @@ struct Step {
     counts: Counts,
     needs: &'static [Need],
     cmd: Command,
+    /// Whether it may start before its turn, in the background, once what it needs is installed.
+    early: bool,
 }
 
 /// Every check in order: the cheap ones first, then those that need the wasm tools, npm and a browser.
@@ -159,7 +247,7 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
     build.arg("build");
     let mut e2e = node_tests("tests/e2e/");
     e2e.env("PUMA_LAB_XTASK", xtask).env("PUMA_LAB_CHROMIUM", setup::chromium_path());
-    let step = |name, counts, needs, cmd| Step { name, counts, needs, cmd };
+    let step = |name, counts, needs, cmd| Step { name, counts, needs, cmd, early: false };
     vec![
         step("cargo fmt --check", Counts::Check, &[], cargo(&["fmt", "--all", "--check"])),
         step(
@@ -228,12 +316,18 @@ fn steps(xtask: &std::path::Path) -> Vec<Step> {
             &[Need::WasmTarget, Need::WasmBindgen],
             cargo(&["test", "-p", "puma-core", "--target", wasm, "--lib", "--tests"]),
         ),
-        step(
-            "build web/pkg (cargo xtask build)",
-            Counts::Check,
-            &[Need::WasmTarget, Need::WasmBindgen, Need::Npm],
-            build,
-        ),
+        // Early: the release builds of the modules share no build folder with the checks before them (their
+        // own cargo profile), and fill the cores those leave idle (a crate linked alone, tests run in one
+        // Node process).
+        Step {
+            early: true,
+            ..step(
+                "build web/pkg (cargo xtask build)",
+                Counts::Check,
+                &[Need::WasmTarget, Need::WasmBindgen, Need::Npm],
+                build,
+            )
+        },
         step(
             "JS API tests (node tests/run.mjs tests/api/)",
             Counts::Node,
@@ -258,6 +352,7 @@ type Install = (Need, PathBuf, JoinHandle<Result<(), String>>);
 struct Installs {
     running: Vec<Install>,
     done: Vec<Need>,
+    failed: Vec<(Need, String)>,
 }
 
 impl Installs {
@@ -273,13 +368,16 @@ impl Installs {
                 (need, log, std::thread::spawn(move || setup::logged(&path, || need.install())))
             })
             .collect();
-        Self { running, done: Vec::new() }
+        Self { running, done: Vec::new(), failed: Vec::new() }
     }
 
     /// Waits for the install of `need`; an error ends with the last lines of its log.
     fn wait(&mut self, need: Need) -> Result<(), String> {
         if self.done.contains(&need) {
             return Ok(());
+        }
+        if let Some((_, error)) = self.failed.iter().find(|(n, _)| *n == need) {
+            return Err(error.clone());
         }
         let Some(at) = self.running.iter().position(|(n, _, _)| *n == need) else {
             return Ok(());
@@ -295,8 +393,18 @@ impl Installs {
                 let text = std::fs::read_to_string(&log).unwrap_or_default();
                 let lines: Vec<&str> = text.lines().collect();
                 let tail = lines[lines.len().saturating_sub(20)..].join("\n");
-                Err(format!("{error}\n(the last lines of {}:)\n{tail}", log.display()))
+                let error = format!("{error}\n(the last lines of {}:)\n{tail}", log.display());
+                self.failed.push((need, error.clone()));
+                Err(error)
             }
+        }
+    }
+
+    /// Whether `need` is installed, without waiting: false while its install runs or when it failed.
+    fn is_ready(&mut self, need: Need) -> bool {
+        match self.running.iter().find(|(n, _, _)| *n == need) {
+            Some((_, _, handle)) if !handle.is_finished() => false,
+            _ => self.wait(need).is_ok(),
         }
     }
 
@@ -320,7 +428,33 @@ pub fn command() -> Result<(), String> {
     let mut total = Tally::default();
     let mut installs = Installs::start();
     let mut failed_step = None;
-    for mut s in steps(&xtask) {
+    let mut steps = steps(&xtask);
+    let mut early: Vec<Option<Early>> = steps.iter().map(|_| None).collect();
+    let log_dir = root().join("target/xtask-test");
+    let _ = std::fs::create_dir_all(&log_dir);
+    for i in 0..steps.len() {
+        for j in i + 1..steps.len() {
+            let later = &mut steps[j];
+            if later.early && early[j].is_none() && later.needs.iter().all(|&need| installs.is_ready(need)) {
+                let cmd = std::mem::replace(&mut later.cmd, Command::new("true"));
+                let log = log_dir.join(format!("step-{j}.log"));
+                match Early::start(cmd, log) {
+                    Ok(started) => {
+                        println!("\nxtask: started early, in the background: {}", later.name);
+                        early[j] = Some(started);
+                    }
+                    Err(error) => println!("xtask: cannot start {} early: {error}", later.name),
+                }
+            }
+        }
+        let s = &mut steps[i];
+        if let Some(started) = early[i].take() {
+            if !started.finish(s.name, s.counts, &mut total) {
+                failed_step = Some(s.name);
+                break;
+            }
+            continue;
+        }
         if let Some(error) = s.needs.iter().find_map(|&need| installs.wait(need).err()) {
             println!("\n==> {}\nxtask: cannot prepare it: {error}", s.name);
             total.failed += 1;
@@ -332,8 +466,13 @@ pub fn command() -> Result<(), String> {
             break;
         }
     }
+    for started in early.into_iter().flatten() {
+        println!("xtask: waiting for a step started early to end (its log: {})", started.log.display());
+        let _ = started.handle.join();
+    }
     installs.finish();
-    println!("\nxtask test: {:.0} s in all", started.elapsed().as_secs_f64());
+    let cpu = children_cpu_seconds().map_or_else(String::new, |cpu| format!(", CPU {cpu:.0} s"));
+    println!("\nxtask test: {:.0} s in all{cpu}", started.elapsed().as_secs_f64());
     if let Some(name) = failed_step {
         println!("xtask test: stopped at the first failure: {name}");
     }
