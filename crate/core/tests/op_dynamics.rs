@@ -127,8 +127,15 @@ fn the_lab_solution_is_the_plain_law_with_handling_off_and_outside_every_band() 
                 weights: Weights::new(&f, &settings.singularity_bound, settings.singularity_blend_band),
             };
             let (f_prime, dx) = (random_f_prime(&mut rng), Vector6::from_fn(|_, _| rng.range(-0.2, 0.2)));
-            let input =
-                TickInput { d: &d, dx: &dx, detection: &detection, gains: &gains, velocity_saturated: false };
+            let twist = d.twist();
+            let input = TickInput {
+                d: &d,
+                dx: &dx,
+                twist: &twist,
+                detection: &detection,
+                gains: &gains,
+                velocity_saturated: false,
+            };
             let tau =
                 LabSolution::default().op_dynamics(&input, &f_prime).expect("the lab's solution never fails");
             let plain = op_dynamics_plain(&d, &f_prime, &d.kin.bias_acceleration(&d.dq));

@@ -24,6 +24,8 @@ pub struct TickInput<'a> {
     pub d: &'a Dynamics,
     /// The pose error to the mode's goal [m; rad] (what the handout's f′/kp stands for).
     pub dx: &'a Vector6<f64>,
+    /// The wrist centre's twist ẋ = J q̇ at this tick (`Dynamics::twist`, computed once per tick).
+    pub twist: &'a Vector6<f64>,
     /// The lock flags and blend weights of this tick.
     pub detection: &'a Detection,
     /// The gains and switches the controllers read.
@@ -145,7 +147,7 @@ fn singular_law<H: SingularityHandler + ?Sized>(
     };
     let gamma_0 = handler.escape_torque(input, f_prime, locks)?;
     let f_prime = if input.velocity_saturated {
-        op_goto_selected(input.dx, &input.d.twist(), &input.gains.op, &selection.s)
+        op_goto_selected(input.dx, input.twist, &input.gains.op, &selection.s)
     } else {
         *f_prime
     };

@@ -136,9 +136,9 @@ pub fn command(
         let (kp, kv) = stable_op_gains(d, &op.kp, &op.kv, gains.dt);
         OpGains { kp, kv, ..*op }
     };
-    let mut op_dynamics = |f_prime: &Vector6<f64>, dx: &Vector6<f64>| {
+    let mut op_dynamics = |f_prime: &Vector6<f64>, dx: &Vector6<f64>, twist: &Vector6<f64>| {
         let velocity_saturated = mode == Mode::Goto;
-        handler.op_dynamics(&TickInput { d, dx, detection, gains, velocity_saturated }, f_prime)
+        handler.op_dynamics(&TickInput { d, dx, twist, detection, gains, velocity_saturated }, f_prime)
     };
     Ok(match (mode, target) {
         (Mode::Float, _) => d.gravity(),
@@ -153,16 +153,16 @@ pub fn command(
             d.j.transpose() * op_goto(&pose_error(&current(), goal), &d.twist(), &stable_op()) + d.gravity()
         }
         (Mode::Hold, Target::Pose(goal)) => {
-            let error = pose_error(&current(), goal);
-            op_dynamics(&op_pd(&error, &d.twist(), op), &error)?
+            let (error, twist) = (pose_error(&current(), goal), d.twist());
+            op_dynamics(&op_pd(&error, &twist, op), &error, &twist)?
         }
         (Mode::Goto, Target::Pose(goal)) => {
-            let error = pose_error(&current(), goal);
-            op_dynamics(&op_goto(&error, &d.twist(), op), &error)?
+            let (error, twist) = (pose_error(&current(), goal), d.twist());
+            op_dynamics(&op_goto(&error, &twist, op), &error, &twist)?
         }
         (Mode::Track, Target::Trajectory(sample, goal)) => {
-            let here = current();
-            op_dynamics(&op_track(&here, &d.twist(), sample, op), &pose_error(&here, goal))?
+            let (here, twist) = (current(), d.twist());
+            op_dynamics(&op_track(&here, &twist, sample, op), &pose_error(&here, goal), &twist)?
         }
         // A mode given the wrong kind of target is a bug in the caller (Lab pairs them).
         (mode, _) => panic!("mode {} cannot use this kind of target", mode.name()),
