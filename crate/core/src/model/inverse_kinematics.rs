@@ -342,9 +342,14 @@ pub struct SolutionCache {
 impl SolutionCache {
     /// `nearest(q_current, p_goal, r_goal)`, from the kept solutions when the goal is unchanged.
     pub fn nearest(&mut self, q_current: &Joints, p_goal: &Vec3, r_goal: &Mat3) -> Option<Joints> {
+        // The goal's bits: p, then R column by column. Entry by entry from slices (chaining nalgebra's
+        // matrix iterators took their generic path in wasm, some 3 % of a tick inside the locks).
         let mut key = [0u64; 12];
-        for (k, x) in p_goal.iter().chain(r_goal.iter()).enumerate() {
+        for (k, x) in p_goal.as_slice().iter().enumerate() {
             key[k] = x.to_bits();
+        }
+        for (k, x) in r_goal.as_slice().iter().enumerate() {
+            key[3 + k] = x.to_bits();
         }
         if self.kept.as_ref().is_none_or(|(kept, _)| *kept != key) {
             let arms = arm_solutions(p_goal);
