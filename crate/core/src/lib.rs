@@ -7,6 +7,7 @@
 pub mod camera;
 pub mod comparison;
 pub mod control;
+pub mod decimal;
 pub mod error;
 pub mod gizmo;
 pub mod grading;

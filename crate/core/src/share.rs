@@ -140,7 +140,7 @@ fn percent_decode(text: &str) -> String {
 fn parse_numbers(value: &str) -> Result<Vec<f64>, String> {
     value
         .split(',')
-        .map(|t| t.trim().parse::<f64>().map_err(|_| format!("'{t}' is not a number")))
+        .map(|t| crate::decimal::parse_f64(t.trim()).ok_or_else(|| format!("'{t}' is not a number")))
         .collect::<Result<Vec<_>, _>>()
         .and_then(|v| match v.iter().find(|x| !x.is_finite()) {
             Some(x) => Err(format!("{x} is not a finite number")),

@@ -14,6 +14,8 @@ mod closed_form_dynamics;
 mod comparison;
 #[path = "custom_handler.rs"]
 mod custom_handler;
+#[path = "decimal.rs"]
+mod decimal;
 #[path = "dynamics_identities.rs"]
 mod dynamics_identities;
 #[path = "error_messages.rs"]

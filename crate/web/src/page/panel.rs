@@ -6,6 +6,7 @@
 
 use super::plots::Plots;
 use puma_core::control::modes::Mode;
+use puma_core::decimal::parse_f64;
 use puma_core::math::Joints;
 use puma_core::session::{Command, Session};
 use puma_core::settings::{Access, Field, Settings};
@@ -301,8 +302,8 @@ impl Panel {
             Intent::Mode(mode) => Emitted::Session(Command::SetMode(mode)),
             Intent::Number(f, index, text) => {
                 let mut next = *lab.settings();
-                match text.trim().parse::<f64>() {
-                    Ok(x) if x.is_finite() => {
+                match parse_f64(text.trim()) {
+                    Some(x) if x.is_finite() => {
                         if !f.set_number(&mut next, index, x) {
                             return None;
                         }
@@ -329,8 +330,8 @@ impl Panel {
                 goal[i] = value;
                 Emitted::Session(Command::SetJointGoal(goal))
             }
-            Intent::Goal(i, text) => match text.trim().parse::<f64>() {
-                Ok(x) if x.is_finite() => {
+            Intent::Goal(i, text) => match parse_f64(text.trim()) {
+                Some(x) if x.is_finite() => {
                     let mut entries = goal::entries(lab.goal());
                     entries[i] = x;
                     Emitted::Goal(goal::pose_of(entries))

@@ -34,7 +34,7 @@ impl JointGoal {
             append(&goal, &row);
             events.listen(&input, "input", move |e| {
                 let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
-                input.value().parse::<f64>().ok().map(|x| Intent::JointGoal(i, x))
+                puma_core::decimal::parse_f64(&input.value()).map(|x| Intent::JointGoal(i, x))
             });
             sliders.push((input, value));
         }

@@ -78,7 +78,9 @@ impl RunControls {
         events.listen(&speed, "change", |e| {
             let input: HtmlInputElement = e.target()?.dyn_into().ok()?;
             let (min, max) = SPEED_RANGE;
-            input.value().parse::<f64>().ok().filter(|x| (min..=max).contains(x)).map(Intent::Speed)
+            puma_core::decimal::parse_f64(&input.value())
+                .filter(|x| (min..=max).contains(x))
+                .map(Intent::Speed)
         });
         Self {
             pause_button: pause_button.expect("pause button"),
