@@ -22,61 +22,74 @@ pub fn parse_f64(text: &str) -> Option<f64> {
     };
     let magnitude = match parse_number(body.as_bytes()) {
         Some(value) => value,
-        None if ["inf", "infinity"].iter().any(|word| body.eq_ignore_ascii_case(word)) => f64::INFINITY,
-        None if body.eq_ignore_ascii_case("nan") => f64::NAN,
-        None => return None,
+        None => match body.to_ascii_lowercase().as_str() {
+            "inf" | "infinity" => f64::INFINITY,
+            "nan" => f64::NAN,
+            _ => return None,
+        },
     };
     Some(if negative { -magnitude } else { magnitude })
 }
 
 /// An unsigned decimal number, or `None` where `bytes` is not one.
+#[inline(never)]
 fn parse_number(bytes: &[u8]) -> Option<f64> {
-    let mantissa_end = bytes.iter().position(|b| matches!(b, b'e' | b'E')).unwrap_or(bytes.len());
-    let (mantissa, exponent_part) = bytes.split_at(mantissa_end);
-    let (integer, fraction) = match mantissa.iter().position(|&b| b == b'.') {
-        Some(dot) => (&mantissa[..dot], &mantissa[dot + 1..]),
-        None => (mantissa, &[][..]),
-    };
-    let all_digits = |part: &[u8]| part.iter().all(u8::is_ascii_digit);
-    if integer.len() + fraction.len() == 0 || !all_digits(integer) || !all_digits(fraction) {
+    // value = digits × 10^exponent; the digits without leading zeros.
+    let mut digits = Vec::new();
+    let mut exponent: i64 = 0;
+    let (mut any_digit, mut after_dot) = (false, false);
+    let mut rest = bytes;
+    while let Some((&b, next)) = rest.split_first() {
+        match b {
+            b'0'..=b'9' => {
+                any_digit = true;
+                if b != b'0' || !digits.is_empty() {
+                    digits.push(b - b'0');
+                }
+                exponent -= i64::from(after_dot);
+            }
+            b'.' if !after_dot => after_dot = true,
+            _ => break,
+        }
+        rest = next;
+    }
+    if !any_digit {
         return None;
     }
-    // The exponent saturates: past ±10⁶ every value is 0 or infinite anyway.
-    let mut exponent: i64 = 0;
-    if let Some((_, rest)) = exponent_part.split_first() {
-        let (sign, digits) = match rest.first() {
-            Some(b'-') => (-1, &rest[1..]),
-            Some(b'+') => (1, &rest[1..]),
-            _ => (1, rest),
-        };
-        if digits.is_empty() || !all_digits(digits) {
+    if let Some((&e, after_e)) = rest.split_first() {
+        if e != b'e' && e != b'E' {
             return None;
         }
-        for &d in digits {
-            exponent = (exponent * 10 + i64::from(d - b'0')).min(1_000_000);
+        let (sign, written) = match after_e.split_first() {
+            Some((b'-', written)) => (-1, written),
+            Some((b'+', written)) => (1, written),
+            _ => (1, after_e),
+        };
+        if written.is_empty() || !written.iter().all(u8::is_ascii_digit) {
+            return None;
         }
-        exponent *= sign;
+        // It saturates: past ±10⁶ every value is 0 or infinite anyway.
+        let written = written.iter().fold(0, |n: i64, &d| (n * 10 + i64::from(d - b'0')).min(1_000_000));
+        exponent += sign * written;
     }
-    // value = digits × 10^exponent, with the digits' leading and trailing zeros dropped.
-    let digits: Vec<u8> = integer.iter().chain(fraction).map(|d| d - b'0').collect();
-    exponent -= fraction.len() as i64;
-    let first = digits.iter().position(|&d| d != 0);
-    let Some(first) = first else { return Some(0.0) };
-    let last = digits.iter().rposition(|&d| d != 0).unwrap_or(first);
-    exponent += (digits.len() - 1 - last) as i64;
-    let mut digits = &digits[first..=last];
-    let mut kept = Vec::new();
+    while digits.last() == Some(&0) {
+        digits.pop();
+        exponent += 1;
+    }
+    if digits.is_empty() {
+        return Some(0.0);
+    }
     if digits.len() > MAX_DIGITS {
         // The dropped digits end in a non-zero one: a 1 after the kept ones stands for them.
         exponent += (digits.len() - MAX_DIGITS - 1) as i64;
-        kept.extend_from_slice(&digits[..MAX_DIGITS]);
-        kept.push(1);
-        digits = &kept;
+        digits.truncate(MAX_DIGITS);
+        digits.push(1);
     }
-    Some(nearest(digits, exponent))
+    Some(nearest(&digits, exponent))
 }
 
 /// The double nearest to digits × 10^exponent (digits without leading zeros, not all zero).
+#[inline(never)]
 fn nearest(digits: &[u8], exponent: i64) -> f64 {
     let count = digits.len() as i64;
     if count - 1 + exponent >= 309 {
@@ -135,6 +148,7 @@ struct Big(Vec<u32>);
 
 impl Big {
     /// self = self · factor + add.
+    #[inline(never)]
     fn mul_add(&mut self, factor: u32, add: u32) {
         let mut carry = u64::from(add);
         for limb in &mut self.0 {
@@ -152,6 +166,7 @@ impl Big {
     }
 
     /// self = self · 2^n.
+    #[inline(never)]
     fn shl(&mut self, n: usize) {
         let (limbs, bits) = (n / 32, n % 32);
         if bits != 0 {
@@ -165,10 +180,15 @@ impl Big {
                 self.0.push(carry);
             }
         }
-        self.0.splice(0..0, std::iter::repeat_n(0, limbs));
+        if limbs != 0 {
+            let mut shifted = vec![0; limbs];
+            shifted.extend_from_slice(&self.0);
+            self.0 = shifted;
+        }
     }
 
     /// self = ⌊self / 2⌋.
+    #[inline(never)]
     fn shr1(&mut self) {
         let mut carry = 0;
         for limb in self.0.iter_mut().rev() {
@@ -179,12 +199,14 @@ impl Big {
         self.trim();
     }
 
+    #[inline(never)]
     fn at_least(&self, other: &Big) -> bool {
         let by_length = self.0.len().cmp(&other.0.len());
         by_length.then_with(|| self.0.iter().rev().cmp(other.0.iter().rev())).is_ge()
     }
 
     /// self = self − other, for other ≤ self.
+    #[inline(never)]
     fn sub(&mut self, other: &Big) {
         let mut borrow = false;
         for (i, limb) in self.0.iter_mut().enumerate() {
