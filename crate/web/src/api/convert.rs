@@ -9,7 +9,6 @@
 
 use js_sys::{Array, Float64Array, Function, JsString, Object, Reflect, Symbol};
 use puma_core::error::InputError;
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -245,8 +244,106 @@ pub fn get(arg: &'static str, object: &JsValue, key: &JsValue) -> Result<JsValue
 }
 
 /// `value` as plain JS data: structs become objects, sequences arrays, `None` null.
-pub fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
-        .unwrap_or_else(|_| panic!("plain data serializes to JS"))
+pub fn to_js<T: ToJs + ?Sized>(value: &T) -> JsValue {
+    value.to_js()
+}
+
+/// A value JavaScript reads as plain data: a number, a boolean, a string, null, an array or an object
+/// (`spec/js-api.md` gives each shape). Written by hand rather than by serde: serde's derive and
+/// serde-wasm-bindgen's serializer took 7.3 KiB of gzip in the API module, this takes 3.5.
+pub trait ToJs {
+    fn to_js(&self) -> JsValue;
+}
+
+/// A plain object with `fields` in this order (the order `Object.keys` then lists them in).
+pub fn object(fields: &[(&str, JsValue)]) -> JsValue {
+    let object = Object::new();
+    for (key, value) in fields {
+        set(&object, key, value);
+    }
+    object.into()
+}
+
+impl ToJs for f64 {
+    fn to_js(&self) -> JsValue {
+        JsValue::from_f64(*self)
+    }
+}
+
+impl ToJs for bool {
+    fn to_js(&self) -> JsValue {
+        JsValue::from_bool(*self)
+    }
+}
+
+/// Counts as numbers (all of them far below 2⁵³, where a double stops being exact).
+macro_rules! count_to_js {
+    ($($t:ty),*) => {$(
+        impl ToJs for $t {
+            fn to_js(&self) -> JsValue {
+                JsValue::from_f64(*self as f64)
+            }
+        }
+    )*};
+}
+count_to_js!(u32, u64, usize);
+
+impl ToJs for str {
+    fn to_js(&self) -> JsValue {
+        JsValue::from_str(self)
+    }
+}
+
+impl ToJs for String {
+    fn to_js(&self) -> JsValue {
+        JsValue::from_str(self)
+    }
+}
+
+impl<T: ToJs + ?Sized> ToJs for &T {
+    fn to_js(&self) -> JsValue {
+        (**self).to_js()
+    }
+}
+
+impl<T: ToJs> ToJs for Option<T> {
+    fn to_js(&self) -> JsValue {
+        self.as_ref().map_or(JsValue::NULL, T::to_js)
+    }
+}
+
+impl<T: ToJs> ToJs for [T] {
+    fn to_js(&self) -> JsValue {
+        self.iter().map(T::to_js).collect::<Array>().into()
+    }
+}
+
+impl<T: ToJs> ToJs for Vec<T> {
+    fn to_js(&self) -> JsValue {
+        self.as_slice().to_js()
+    }
+}
+
+impl ToJs for [f64; 4] {
+    fn to_js(&self) -> JsValue {
+        numbers(self).into()
+    }
+}
+
+impl ToJs for [f64; 6] {
+    fn to_js(&self) -> JsValue {
+        numbers(self).into()
+    }
+}
+
+impl ToJs for nalgebra::Vector3<f64> {
+    fn to_js(&self) -> JsValue {
+        numbers(self.as_slice()).into()
+    }
+}
+
+impl ToJs for nalgebra::Vector6<f64> {
+    fn to_js(&self) -> JsValue {
+        numbers(self.as_slice()).into()
+    }
 }

@@ -5,7 +5,7 @@
 //! Every scenario runs on its own new `Lab`; no other lab, the page's included, is touched.
 
 use super::convert::{
-    describe, get, is_array, is_plain_object, js_error, keys, read_number, short_string, to_js,
+    ToJs, describe, get, is_array, is_plain_object, js_error, keys, object, read_number, short_string, to_js,
 };
 use super::student::set_student_code;
 use js_sys::Array;
@@ -16,7 +16,6 @@ use puma_core::grading::{
     run_scenario, scenario_names,
 };
 use puma_core::{Lab, Settings};
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// The largest seed accepted: JavaScript's `Number.MAX_SAFE_INTEGER`, so that every seed is exact.
@@ -120,8 +119,6 @@ fn read_names(list: &JsValue, all: &[String]) -> Result<Vec<String>, InputError>
 
 /// One scenario's result as JavaScript reads it (`spec/js-api.md`, "Grading"), plus what the page needs
 /// to load it on the live arm: `q0`, `goal` and whether the goal is beyond reach.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
 struct JsScenarioReport<'a> {
     name: &'a str,
     description: &'a str,
@@ -136,13 +133,10 @@ struct JsScenarioReport<'a> {
     q0: Vec<f64>,
     goal: JsGoal,
     beyond_reach: bool,
-    /// With `options.series`: the run every 10 ms, as arrays.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// With `options.series`: the run every 10 ms, as arrays (the key is left out without).
     series: Option<JsSeries>,
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
 struct JsSeries {
     time: Vec<f64>,
     torque_ratio: Vec<f64>,
@@ -150,14 +144,12 @@ struct JsSeries {
     angle_error: Vec<f64>,
 }
 
-#[derive(Serialize)]
 struct JsGoal {
     position: Vec<f64>,
     /// R06 as `[w, x, y, z]`.
     orientation: [f64; 4],
 }
 
-#[derive(Serialize)]
 struct JsReport<'a> {
     passed: usize,
     total: usize,
@@ -165,6 +157,60 @@ struct JsReport<'a> {
     seed: u64,
     random: usize,
     scenarios: Vec<JsScenarioReport<'a>>,
+}
+
+impl ToJs for JsScenarioReport<'_> {
+    fn to_js(&self) -> JsValue {
+        let mut fields = vec![
+            ("name", self.name.to_js()),
+            ("description", self.description.to_js()),
+            ("passed", self.passed.to_js()),
+            ("reached", self.reached.to_js()),
+            ("timeToGoal", self.time_to_goal.to_js()),
+            ("finalPositionError", self.final_position_error.to_js()),
+            ("finalAngleError", self.final_angle_error.to_js()),
+            ("peakTorqueRatio", self.peak_torque_ratio.to_js()),
+            ("diverged", self.diverged.to_js()),
+            ("message", self.message.to_js()),
+            ("q0", self.q0.to_js()),
+            ("goal", self.goal.to_js()),
+            ("beyondReach", self.beyond_reach.to_js()),
+        ];
+        if let Some(series) = &self.series {
+            fields.push(("series", series.to_js()));
+        }
+        object(&fields)
+    }
+}
+
+impl ToJs for JsSeries {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("time", self.time.to_js()),
+            ("torqueRatio", self.torque_ratio.to_js()),
+            ("positionError", self.position_error.to_js()),
+            ("angleError", self.angle_error.to_js()),
+        ])
+    }
+}
+
+impl ToJs for JsGoal {
+    fn to_js(&self) -> JsValue {
+        object(&[("position", self.position.to_js()), ("orientation", self.orientation.to_js())])
+    }
+}
+
+impl ToJs for JsReport<'_> {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("passed", self.passed.to_js()),
+            ("total", self.total.to_js()),
+            ("score", self.score.to_js()),
+            ("seed", self.seed.to_js()),
+            ("random", self.random.to_js()),
+            ("scenarios", self.scenarios.to_js()),
+        ])
+    }
 }
 
 fn scenario_js<'a>(scenario: &Scenario, report: &'a ScenarioReport, series: bool) -> JsScenarioReport<'a> {
@@ -244,8 +290,6 @@ pub fn grading_scenario_names(options: JsValue) -> Result<Array, JsError> {
     Ok(options.names.iter().map(|n| JsValue::from_str(n)).collect())
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
 struct JsCriteria {
     seconds: f64,
     position_tolerance: f64,
@@ -256,11 +300,34 @@ struct JsCriteria {
     rows: Vec<JsCriterion>,
 }
 
-#[derive(Serialize)]
 struct JsCriterion {
     criterion: &'static str,
     value: String,
     meaning: &'static str,
+}
+
+impl ToJs for JsCriteria {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("seconds", self.seconds.to_js()),
+            ("positionTolerance", self.position_tolerance.to_js()),
+            ("angleTolerance", self.angle_tolerance.to_js()),
+            ("torqueRatioMax", self.torque_ratio_max.to_js()),
+            ("restSpeed", self.rest_speed.to_js()),
+            ("restMargin", self.rest_margin.to_js()),
+            ("rows", self.rows.to_js()),
+        ])
+    }
+}
+
+impl ToJs for JsCriterion {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("criterion", self.criterion.to_js()),
+            ("value", self.value.to_js()),
+            ("meaning", self.meaning.to_js()),
+        ])
+    }
 }
 
 /// The grader's pass criteria (SI units) and the same as table rows `{ criterion, value, meaning }`.

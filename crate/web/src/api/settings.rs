@@ -1,20 +1,69 @@
 //! `Settings` at the JS boundary: a partial settings object read through the settings table
-//! (`settings::FIELDS`), the full object written by serde, both with the names `spec/js-api.md` gives.
+//! (`settings::FIELDS`), the full object written through `ToJs`, both with the names `spec/js-api.md`
+//! gives.
 //!
 //! Reading goes field by field through the table rather than through serde so that an error names the
 //! field, the index and the allowed range in the lab's words; the core's `settings_table` test pins that
 //! the table's names are serde's.
 
-use super::convert::{describe, get, is_plain_object, keys, read_array, read_number, short_string, to_js};
+use super::convert::{
+    ToJs, describe, get, is_plain_object, keys, object, read_array, read_number, short_string, to_js,
+};
 use js_sys::Object;
 use nalgebra::Vector6;
 use puma_core::error::{Cut, InputError};
-use puma_core::settings::{Access, FIELDS, Field, Settings, field};
+use puma_core::settings::{Access, FIELDS, Field, Settings, SingularityBound, field};
 use wasm_bindgen::{JsCast, JsValue};
 
 /// The full settings object (`settings()`).
 pub fn write(settings: &Settings) -> Object {
     to_js(settings).unchecked_into()
+}
+
+impl ToJs for Settings {
+    /// In the order of the struct's fields, each named (a field added to `Settings` fails to compile here
+    /// until it is written).
+    fn to_js(&self) -> JsValue {
+        let Settings {
+            servo_rate,
+            kp_joint,
+            kv_joint,
+            kp_op,
+            kv_op,
+            dq_max,
+            v_max,
+            w_max,
+            torque_limit,
+            torque_limits,
+            singularity_handling,
+            singularity_blend,
+            singularity_blend_band,
+            singularity_bound: SingularityBound { head, elbow, wrist },
+            rotor_inertia,
+            push_stiffness,
+        } = self;
+        object(&[
+            ("servoRate", servo_rate.to_js()),
+            ("kpJoint", kp_joint.to_js()),
+            ("kvJoint", kv_joint.to_js()),
+            ("kpOp", kp_op.to_js()),
+            ("kvOp", kv_op.to_js()),
+            ("dqMax", dq_max.to_js()),
+            ("vMax", v_max.to_js()),
+            ("wMax", w_max.to_js()),
+            ("torqueLimit", torque_limit.to_js()),
+            ("torqueLimits", torque_limits.to_js()),
+            ("singularityHandling", singularity_handling.to_js()),
+            ("singularityBlend", singularity_blend.to_js()),
+            ("singularityBlendBand", singularity_blend_band.to_js()),
+            (
+                "singularityBound",
+                object(&[("head", head.to_js()), ("elbow", elbow.to_js()), ("wrist", wrist.to_js())]),
+            ),
+            ("rotorInertia", rotor_inertia.to_js()),
+            ("pushStiffness", push_stiffness.to_js()),
+        ])
+    }
 }
 
 /// Reads `value` into `field` of `settings`: a switch takes a boolean, a number a finite number, a

@@ -1,11 +1,11 @@
-//! `LabState` and the presets as JavaScript sees them (`spec/js-api.md`), written by serde.
+//! `LabState` and the presets as JavaScript sees them (`spec/js-api.md`), written through `ToJs`.
 //!
 //! The JS shape is not the core's: the pose is spread into `position` and `orientation` (a quaternion
 //! as [w, x, y, z]), the goal carries the joint goal too, and `state()` adds what the lab derives from
 //! the state (the singularity functions, n′, the preset, the push). These views borrow the core's values
 //! and name them once.
 
-use super::convert::to_js;
+use super::convert::{ToJs, object, to_js};
 use super::student::{Calls, Insight, student_handler};
 use js_sys::{Array, Object};
 use nalgebra::UnitQuaternion;
@@ -15,8 +15,7 @@ use puma_core::math::{Joints, Vec3};
 use puma_core::model::kinematics::Kinematics;
 use puma_core::model::singularity_functions::SingularityFunctions;
 use puma_core::presets::Preset;
-use serde::Serialize;
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{JsCast, JsValue};
 
 /// A unit quaternion as JS reads it: [w, x, y, z].
 fn wxyz(q: &UnitQuaternion<f64>) -> [f64; 4] {
@@ -24,15 +23,18 @@ fn wxyz(q: &UnitQuaternion<f64>) -> [f64; 4] {
 }
 
 /// One value for each of the three locks.
-#[derive(Serialize)]
 struct PerLock<T> {
     head: T,
     elbow: T,
     wrist: T,
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
+impl<T: ToJs> ToJs for PerLock<T> {
+    fn to_js(&self) -> JsValue {
+        object(&[("head", self.head.to_js()), ("elbow", self.elbow.to_js()), ("wrist", self.wrist.to_js())])
+    }
+}
+
 struct Goal<'a> {
     position: &'a Vec3,
     orientation: [f64; 4],
@@ -41,7 +43,6 @@ struct Goal<'a> {
 
 /// The push spring while a link is grabbed: the link, the grabbed point and the target [m], and the
 /// spring's force [N], all in the base frame.
-#[derive(Serialize)]
 struct PushView {
     link: u32,
     point: Vec3,
@@ -50,8 +51,6 @@ struct PushView {
 }
 
 /// `state()`: `LabState` and `preset`, in the order `spec/js-api.md` lists them.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
 struct StateView<'a> {
     time: f64,
     mode: &'static str,
@@ -77,11 +76,64 @@ struct StateView<'a> {
 
 /// `state().studentCode`: whether student code runs, its calls since reset, and the last tick's values
 /// (`student.rs`).
-#[derive(Serialize)]
 struct StudentCodeView<'a> {
     active: bool,
     calls: Calls,
     last: Option<&'a Insight>,
+}
+
+impl ToJs for Goal<'_> {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("position", self.position.to_js()),
+            ("orientation", self.orientation.to_js()),
+            ("jointGoal", self.joint_goal.to_js()),
+        ])
+    }
+}
+
+impl ToJs for PushView {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("link", self.link.to_js()),
+            ("point", self.point.to_js()),
+            ("target", self.target.to_js()),
+            ("force", self.force.to_js()),
+        ])
+    }
+}
+
+impl ToJs for StateView<'_> {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("time", self.time.to_js()),
+            ("mode", self.mode.to_js()),
+            ("q", self.q.to_js()),
+            ("dq", self.dq.to_js()),
+            ("tau", self.tau.to_js()),
+            ("tauCommanded", self.tau_commanded.to_js()),
+            ("position", self.position.to_js()),
+            ("orientation", self.orientation.to_js()),
+            ("goal", self.goal.to_js()),
+            ("jointGoal", self.joint_goal.to_js()),
+            ("singularities", self.singularities.to_js()),
+            ("singularityWeights", self.singularity_weights.to_js()),
+            ("singularityFunctions", self.singularity_functions.to_js()),
+            ("nPrime", self.n_prime.to_js()),
+            ("torqueRatioPeak", self.torque_ratio_peak.to_js()),
+            ("diverged", self.diverged.to_js()),
+            ("message", self.message.to_js()),
+            ("preset", self.preset.to_js()),
+            ("push", self.push.to_js()),
+            ("studentCode", self.student_code.to_js()),
+        ])
+    }
+}
+
+impl ToJs for StudentCodeView<'_> {
+    fn to_js(&self) -> JsValue {
+        object(&[("active", self.active.to_js()), ("calls", self.calls.to_js()), ("last", self.last.to_js())])
+    }
 }
 
 /// `lab`'s state as a plain JS object (`LabState`, plus `preset`).
@@ -133,13 +185,24 @@ pub fn state_object(lab: &Lab) -> Object {
 }
 
 /// One preset as `Lab.presets()` lists it.
-#[derive(Serialize)]
 struct PresetView<'a> {
     name: &'static str,
     description: &'static str,
     q0: &'a Joints,
     position: &'a Vec3,
     orientation: [f64; 4],
+}
+
+impl ToJs for PresetView<'_> {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("name", self.name.to_js()),
+            ("description", self.description.to_js()),
+            ("q0", self.q0.to_js()),
+            ("position", self.position.to_js()),
+            ("orientation", self.orientation.to_js()),
+        ])
+    }
 }
 
 impl<'a> PresetView<'a> {

@@ -9,7 +9,7 @@
 //! lab through `HandlerError`, like a divergence. Omitted functions fall back to `LabSolution`; without
 //! `opDynamics` the law is the handout's switching law (`handler::switching_law`, never the blend).
 
-use super::convert::{describe, get, keys, short_string, unreadable};
+use super::convert::{ToJs, describe, get, keys, object, short_string, unreadable};
 use core::any::Any;
 use core::fmt;
 use js_sys::{Float64Array, Function, Reflect};
@@ -26,7 +26,6 @@ use puma_core::math::{Joints, Transform};
 use puma_core::model::puma560::{Q_MAX, Q_MIN};
 use puma_core::model::singularity_functions::SingularityFunctions;
 use puma_core::settings::Settings;
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// The longest one call of a student function may take \[ms\], wall clock (`performance.now()`). A servo
@@ -128,8 +127,7 @@ fn read_code(code: &JsValue) -> Result<Option<StudentCode>, InputError> {
 }
 
 /// Calls made since the last reset, per function.
-#[derive(Clone, Copy, Debug, Default, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Calls {
     pub get_nonsingular_selection: u64,
     pub get_escape_torque: u64,
@@ -138,13 +136,11 @@ pub struct Calls {
 
 /// S, Γ0 and τ of one solution at one tick; `None` where it gave none (a function left out or not
 /// called, or no lock set).
-#[derive(Clone, Debug, Default, Serialize)]
+#[derive(Clone, Debug, Default)]
 pub struct Values {
-    /// The selection matrix, n′ rows of 6.
-    #[serde(rename = "S")]
+    /// The selection matrix, n′ rows of 6 (`S` in JS).
     pub s: Option<Vec<[f64; 6]>>,
-    /// The escape torque [N·m].
-    #[serde(rename = "gamma0")]
+    /// The escape torque [N·m] (`gamma0` in JS).
     pub gamma_0: Option<[f64; 6]>,
     /// The torque command [N·m].
     pub tau: Option<[f64; 6]>,
@@ -152,7 +148,7 @@ pub struct Values {
 
 /// What the student's code gave at the last tick where any of its functions ran, next to what the lab's
 /// own solution gives at the same state (for the editor's "live insight").
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug)]
 pub struct Insight {
     /// Simulated time of that tick \[s\].
     pub t: f64,
@@ -163,11 +159,45 @@ pub struct Insight {
 }
 
 /// The lock flags as JS reads them.
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Copy, Debug)]
 pub struct LocksView {
     pub head: bool,
     pub elbow: bool,
     pub wrist: bool,
+}
+
+impl ToJs for Calls {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("getNonsingularSelection", self.get_nonsingular_selection.to_js()),
+            ("getEscapeTorque", self.get_escape_torque.to_js()),
+            ("opDynamics", self.op_dynamics.to_js()),
+        ])
+    }
+}
+
+impl ToJs for Values {
+    fn to_js(&self) -> JsValue {
+        object(&[("S", self.s.to_js()), ("gamma0", self.gamma_0.to_js()), ("tau", self.tau.to_js())])
+    }
+}
+
+impl ToJs for Insight {
+    fn to_js(&self) -> JsValue {
+        object(&[
+            ("t", self.t.to_js()),
+            ("tick", self.tick.to_js()),
+            ("locks", self.locks.to_js()),
+            ("student", self.student.to_js()),
+            ("lab", self.lab.to_js()),
+        ])
+    }
+}
+
+impl ToJs for LocksView {
+    fn to_js(&self) -> JsValue {
+        object(&[("head", self.head.to_js()), ("elbow", self.elbow.to_js()), ("wrist", self.wrist.to_js())])
+    }
 }
 
 impl From<Locks> for LocksView {
