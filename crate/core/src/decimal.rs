@@ -3,9 +3,9 @@
 //!
 //! It accepts exactly what `str::parse::<f64>` accepts and returns the same value for every input (the
 //! tests compare the two on random, boundary and malformed strings). It exists for the download: core's
-//! parser carries a 10 kB table of powers of five for its fast path, 10 KiB of gzip in each wasm module,
-//! where this one works in exact integer arithmetic, which for the few dozen short numbers of a link or a
-//! text field takes microseconds.
+//! parser carries a 10 kB table of powers of five for its fast path, 10 KiB of gzip in the WebGPU page
+//! module (the WebGL2 one keeps core's parser anyway, for naga's shaders), where this one works in exact
+//! integer arithmetic, which for the few dozen short numbers of a link or a text field takes microseconds.
 
 /// Significant digits kept; later ones only tell whether the number is above the kept ones. Every double
 /// and every midpoint between two doubles has at most 767, so this decides the rounding exactly.
@@ -68,8 +68,10 @@ fn parse_number(bytes: &[u8]) -> Option<f64> {
         if written.is_empty() || !written.iter().all(u8::is_ascii_digit) {
             return None;
         }
-        // It saturates: past ±10⁶ every value is 0 or infinite anyway.
-        let written = written.iter().fold(0, |n: i64, &d| (n * 10 + i64::from(d - b'0')).min(1_000_000));
+        // It stops growing past 2¹⁶ (where every value is 0 or infinite), as `str::parse`'s does, so that
+        // the two agree even on a number with more digits after the point than that.
+        let written =
+            written.iter().fold(0, |n: i64, &d| if n < 0x10000 { n * 10 + i64::from(d - b'0') } else { n });
         exponent += sign * written;
     }
     while digits.last() == Some(&0) {
@@ -108,7 +110,7 @@ fn nearest(digits: &[u8], exponent: i64) -> f64 {
     for _ in 0..exponent.unsigned_abs() {
         scale.mul_add(10, 0);
     }
-    // q = ⌊value · 2^shift⌋ with 2⁶⁴ < q < 2⁶⁶, by long division; `inexact` when a remainder is left.
+    // q = ⌊value · 2^shift⌋ with 2⁶⁴ ≤ q < 2⁶⁶, by long division; `inexact` when a remainder is left.
     let shift = 65 - (numerator.bits() as i64 - denominator.bits() as i64);
     if shift >= 0 {
         numerator.shl(shift as usize);

@@ -17,7 +17,10 @@ fn agree(text: &str) {
         (None, None) => true,
         _ => false,
     };
-    assert!(same, "'{text}': str::parse gives {expected:?}, parse_f64 {got:?}");
+    let shown: String = text.chars().take(60).collect();
+    let more =
+        if shown.len() < text.len() { format!("… ({} characters)", text.len()) } else { String::new() };
+    assert!(same, "'{shown}{more}': str::parse gives {expected:?}, parse_f64 {got:?}");
 }
 
 /// A double of random bits (every exponent equally likely), NaN excluded.
@@ -152,6 +155,14 @@ fn agrees_with_str_parse_on_edge_strings() {
     agree(&format!("{long}1"));
     agree(&format!("{}e-9000", "3".repeat(9_000)));
     agree(&format!("0.{}1", "0".repeat(5_000)));
+    // More digits after the point than a written exponent counts to (it stops growing past 2¹⁶).
+    agree(&format!("0.{}1e1000000", "0".repeat(150_000)));
+    agree(&format!("{}e-1000000", "1".repeat(100_000)));
+    for exponent in ["65535", "65536", "655359", "655360", "6553600", "99999999999"] {
+        agree(&format!("1e{exponent}"));
+        agree(&format!("1e-{exponent}"));
+        agree(&format!("0.{}1e{exponent}", "0".repeat(70_000)));
+    }
 }
 
 #[dual_test]
