@@ -10,7 +10,7 @@ use std::process::Command;
 const MODES: [&str; 4] = ["float", "jgoto", "goto", "goto-singular"];
 /// The targets in wasm [ns per tick] (issue 16): `goto` off singularities, and inside all three locks.
 const WASM_TARGETS: [(&str, f64); 2] = [("goto", 500.0), ("goto-singular", 800.0)];
-/// Ticks per criterion iteration (crate/core/benches/tick.rs).
+/// Ticks per criterion iteration (crate/bench/benches/tick.rs).
 const TICKS_PER_ITERATION: f64 = 100.0;
 
 /// The number after `"key":` at or after the first occurrence of `after` in `json`.
@@ -29,7 +29,7 @@ fn number_after(json: &str, after: &str, key: &str) -> Option<f64> {
 pub fn command() -> Result<(), String> {
     let root = root();
     println!("xtask: native ticks (criterion)");
-    run(Command::new("cargo").args(["bench", "-p", "puma-core", "--bench", "tick"]).current_dir(&root))?;
+    run(Command::new("cargo").args(["bench", "-p", "puma-bench", "--bench", "tick"]).current_dir(&root))?;
     // Each mode, then its reference: [closed form, reference] per mode.
     let cases = || MODES.iter().flat_map(|mode| [mode.to_string(), format!("{mode}-reference")]);
     let native: Vec<f64> = cases()

@@ -11,8 +11,8 @@ const END: &str = "<!-- scenarios:end -->";
 
 /// Builds the example `name` of puma-core in the test profile, with the whole workspace selected as
 /// `cargo test --workspace` selects it, and returns its executable. That is the build the native tests have
-/// just made: `-p puma-core` would resolve the dependencies' features differently and compile nalgebra,
-/// criterion and the core once more (a minute cold), and a release build would compile them with LTO.
+/// just made: `-p puma-core` would resolve the dependencies' features differently and compile nalgebra
+/// and the core once more (a minute cold), and a release build would compile them with LTO.
 /// The numbers are the same in every profile (no fast-math, the same libm).
 fn example_in_test_profile(name: &str) -> Result<std::path::PathBuf, String> {
     let out = Command::new("cargo")
