@@ -175,6 +175,21 @@ fn the_shared_singular_law_matches_the_reference_form_inside_every_set_of_locks(
             let error = max_abs((tau - expected).iter().copied()) / expected.amax().max(1.0);
             assert!(error < 1e-9, "{locks:?} at {q:?}: shared law differs from the reference by {error:e}");
             worst = worst.max(error);
+            // A student's S need not keep its rows linear or angular: rows that mix both halves.
+            let (s, rows) = (selection.s, selection.rows);
+            let mut mixed = s;
+            for a in 0..rows {
+                let next = s.row((a + 1) % rows) * 0.3;
+                mixed.set_row(a, &(s.row(a) + next));
+            }
+            let mixed = Selection { s: mixed, rows };
+            let tau = op_dynamics_singular(&d, &f_prime, &bias, &mixed, &gamma_0);
+            let expected = op_dynamics_singular(&reference, &f_prime, &bias, &mixed, &gamma_0);
+            let error = max_abs((tau - expected).iter().copied()) / expected.amax().max(1.0);
+            assert!(
+                error < 1e-9,
+                "{locks:?} at {q:?}, mixed S: shared law differs from the reference by {error:e}"
+            );
         }
         assert!(worst > 0.0, "{locks:?}: the two forms agree bit for bit: is the reference form still run?");
     }

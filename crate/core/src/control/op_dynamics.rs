@@ -165,7 +165,8 @@ impl TaskInertia {
 /// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r, and only S's n′ rows
 /// enter the products (M symmetric, so its upper triangle is computed once). The same algebra, so the
 /// result differs from the reference form only by rounding; a rank-deficient M takes the same
-/// least-squares fallback.
+/// least-squares fallback. The products skip the zero half of each row of S (`Half`), and for n′ ≤ 3 the
+/// factor is the 3×3 block's (`solve_spd3`): both give the 6×6 forms' values bit for bit.
 pub fn op_dynamics_singular_shared(
     d: &Dynamics,
     task_inertia: &mut TaskInertia,
@@ -175,30 +176,147 @@ pub fn op_dynamics_singular_shared(
     gamma_0: &Joints,
 ) -> Joints {
     let (s, rows) = (&selection.s, selection.rows);
-    // M = S Λ⁻¹ Sᵀ on its n′×n′ block, the identity past it (as in `reduced_dynamics`).
     let s_rows: [Vector6<f64>; 6] = core::array::from_fn(|a| s.row(a).transpose());
+    // The lab's rows are linear or angular (`get_nonsingular_selection`): their products skip the zero half.
+    let halves: [Half; 6] = core::array::from_fn(|a| Half::of(&s_rows[a]));
+    let x = f_prime - bias - task_inertia.j_a_inv(d, gamma_0);
+    let y =
+        Vector6::from(core::array::from_fn(|a| if a < rows { halves[a].dot(&s_rows[a], &x) } else { 0.0 }));
+    // M = S Λ⁻¹ Sᵀ on its n′×n′ block (upper triangle computed, mirrored), the identity past it.
     let mut m = Matrix6::identity();
     for b in 0..rows {
-        let lambda_inv_s_b = task_inertia.lambda_inv * s_rows[b];
+        let lambda_inv_s_b = halves[b].mul(&task_inertia.lambda_inv, &s_rows[b]);
         for a in 0..=b {
-            let value = s_rows[a].dot(&lambda_inv_s_b);
+            let value = halves[a].dot(&s_rows[a], &lambda_inv_s_b);
             m[(a, b)] = value;
             m[(b, a)] = value;
         }
     }
-    let x = f_prime - bias - task_inertia.j_a_inv(d, gamma_0);
-    let y = Vector6::from(core::array::from_fn(|a| if a < rows { s_rows[a].dot(&x) } else { 0.0 }));
-    let z = match Cholesky6::new(&m) {
-        Some(factor) => factor.solve(&y),
-        // J_r lost rank (a combination the selection does not cover): least squares instead.
-        None => pseudo_inverse(&m, 1e-12) * y,
+    let z = if rows <= 3 {
+        // The n′×n′ block alone: the same result as the 6×6 factor, bit for bit (`solve_spd3`).
+        let block = Mat3::new(
+            m[(0, 0)],
+            m[(0, 1)],
+            m[(0, 2)],
+            m[(1, 0)],
+            m[(1, 1)],
+            m[(1, 2)],
+            m[(2, 0)],
+            m[(2, 1)],
+            m[(2, 2)],
+        );
+        solve_spd3(&block, &Vec3::new(y[0], y[1], y[2])).map(|z| Vector6::new(z.x, z.y, z.z, 0.0, 0.0, 0.0))
+    } else {
+        Cholesky6::new(&m).map(|factor| factor.solve(&y))
     };
+    // J_r lost rank (a combination the selection does not cover): least squares instead.
+    let z = z.unwrap_or_else(|| pseudo_inverse(&m, 1e-12) * y);
     // Sᵀ z over the n′ rows (S's rows past n′ are zero).
     let mut s_t_z = Vector6::zeros();
     for a in 0..rows {
-        s_t_z += s_rows[a] * z[a];
+        halves[a].add_scaled(&mut s_t_z, &s_rows[a], z[a]);
     }
     d.j.transpose() * s_t_z + gamma_0 + d.b_plus_g
+}
+
+/// Which half of a row of S can be non-zero: the lab's rows are linear or angular, a student's may be
+/// anything. Skipping the zero half drops only products with an exact zero, so the sums keep their values
+/// (up to the sign of an exactly zero result).
+#[derive(Clone, Copy)]
+enum Half {
+    /// Entries 0..3 (a direction of the wrist centre's velocity).
+    Linear,
+    /// Entries 3..6 (a direction of the angular velocity).
+    Angular,
+    /// Both halves.
+    Both,
+}
+
+impl Half {
+    /// The half that `row` (a row of S) is non-zero in.
+    fn of(row: &Vector6<f64>) -> Self {
+        if row[3] == 0.0 && row[4] == 0.0 && row[5] == 0.0 {
+            Self::Linear
+        } else if row[0] == 0.0 && row[1] == 0.0 && row[2] == 0.0 {
+            Self::Angular
+        } else {
+            Self::Both
+        }
+    }
+
+    /// row · v, in the order of nalgebra's `dot` over the non-zero half.
+    fn dot(self, row: &Vector6<f64>, v: &Vector6<f64>) -> f64 {
+        match self {
+            Self::Linear => row[0] * v[0] + row[1] * v[1] + row[2] * v[2],
+            Self::Angular => row[3] * v[3] + row[4] * v[4] + row[5] * v[5],
+            Self::Both => row.dot(v),
+        }
+    }
+
+    /// m row, column by column as nalgebra's product, over the row's non-zero half.
+    fn mul(self, m: &Matrix6<f64>, row: &Vector6<f64>) -> Vector6<f64> {
+        let k = match self {
+            Self::Linear => 0,
+            Self::Angular => 3,
+            Self::Both => return m * row,
+        };
+        let c = m.as_slice();
+        let (r0, r1, r2) = (row[k], row[k + 1], row[k + 2]);
+        let mut out = Vector6::zeros();
+        for i in 0..6 {
+            out[i] = c[6 * k + i] * r0 + c[6 * (k + 1) + i] * r1 + c[6 * (k + 2) + i] * r2;
+        }
+        out
+    }
+
+    /// out += row · scale over the row's non-zero half.
+    fn add_scaled(self, out: &mut Vector6<f64>, row: &Vector6<f64>, scale: f64) {
+        let range = match self {
+            Self::Linear => 0..3,
+            Self::Angular => 3..6,
+            Self::Both => 0..6,
+        };
+        for i in range {
+            out[i] += row[i] * scale;
+        }
+    }
+}
+
+/// M⁻¹ b for a symmetric 3×3 `m` (its lower triangle is read) by the root-free factor M = U D Uᵀ, in
+/// the operation order of `Cholesky6` on M padded with the identity (its pivots 1 and its zero entries
+/// change nothing there), so the result is bit for bit that of the 6×6 factor, at a fraction of its cost;
+/// `None` when M is not positive definite (a pivot ≤ 0 or not finite), as `Cholesky6::new`.
+fn solve_spd3(m: &Mat3, b: &Vec3) -> Option<Vec3> {
+    let pivot_ok = |p: f64| p > 0.0 && p.is_finite();
+    // L D Lᵀ with rows and columns reversed (index 2 first), as `cholesky_unrolled.rs`.
+    let p0 = m[(2, 2)];
+    if !pivot_ok(p0) {
+        return None;
+    }
+    let d0 = 1.0 / p0;
+    let l10 = m[(2, 1)] * d0;
+    let l20 = m[(2, 0)] * d0;
+    let u10 = l10 * p0;
+    let p1 = m[(1, 1)] - l10 * u10;
+    if !pivot_ok(p1) {
+        return None;
+    }
+    let d1 = 1.0 / p1;
+    let l21 = (m[(1, 0)] - l20 * u10) * d1;
+    let u20 = l20 * p0;
+    let u21 = l21 * p1;
+    let p2 = m[(0, 0)] - l20 * u20 - l21 * u21;
+    if !pivot_ok(p2) {
+        return None;
+    }
+    let d2 = 1.0 / p2;
+    let y0 = b.z;
+    let y1 = b.y - l10 * y0;
+    let y2 = b.x - l20 * y0 - l21 * y1;
+    let w2 = y2 * d2;
+    let w1 = y1 * d1 - l21 * w2;
+    let w0 = y0 * d0 - l10 * w1 - l20 * w2;
+    Some(Vec3::new(w2, w1, w0))
 }
 
 /// The blend of the laws of every subset of locks (the lab's improvement on switching at the flags):
