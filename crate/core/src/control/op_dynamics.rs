@@ -6,7 +6,7 @@
 use super::detection::{Locks, Weights};
 use super::get_nonsingular_selection::Selection;
 use super::pseudo_inverse::pseudo_inverse;
-use crate::math::{Joints, Mat3, Vec3};
+use crate::math::{Jacobian, Joints, Mat3, Vec3};
 use crate::model::cholesky::Cholesky6;
 use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
@@ -150,7 +150,7 @@ impl TaskInertia {
         match self.escape {
             Some((last, product)) if last == *gamma_0 => product,
             _ => {
-                let product = d.j * d.solve_a(gamma_0);
+                let product = j_mul(&d.j, &d.solve_a(gamma_0));
                 self.escape = Some((*gamma_0, product));
                 product
             }
@@ -176,18 +176,17 @@ pub fn op_dynamics_singular_shared(
     gamma_0: &Joints,
 ) -> Joints {
     let (s, rows) = (&selection.s, selection.rows);
-    let s_rows: [Vector6<f64>; 6] = core::array::from_fn(|a| s.row(a).transpose());
     // The lab's rows are linear or angular (`get_nonsingular_selection`): their products skip the zero half.
-    let halves: [Half; 6] = core::array::from_fn(|a| Half::of(&s_rows[a]));
+    // (S's rows are read in place: copied out, they would be a strided gather of all 36 entries.)
+    let halves: [Half; 6] = core::array::from_fn(|a| if a < rows { Half::of(s, a) } else { Half::Both });
     let x = f_prime - bias - task_inertia.j_a_inv(d, gamma_0);
-    let y =
-        Vector6::from(core::array::from_fn(|a| if a < rows { halves[a].dot(&s_rows[a], &x) } else { 0.0 }));
+    let y = Vector6::from(core::array::from_fn(|a| if a < rows { halves[a].dot(s, a, &x) } else { 0.0 }));
     // M = S Λ⁻¹ Sᵀ on its n′×n′ block (upper triangle computed, mirrored), the identity past it.
     let mut m = Matrix6::identity();
     for b in 0..rows {
-        let lambda_inv_s_b = halves[b].mul(&task_inertia.lambda_inv, &s_rows[b]);
+        let lambda_inv_s_b = halves[b].mul(&task_inertia.lambda_inv, s, b);
         for a in 0..=b {
-            let value = halves[a].dot(&s_rows[a], &lambda_inv_s_b);
+            let value = halves[a].dot(s, a, &lambda_inv_s_b);
             m[(a, b)] = value;
             m[(b, a)] = value;
         }
@@ -214,9 +213,9 @@ pub fn op_dynamics_singular_shared(
     // Sᵀ z over the n′ rows (S's rows past n′ are zero).
     let mut s_t_z = Vector6::zeros();
     for a in 0..rows {
-        halves[a].add_scaled(&mut s_t_z, &s_rows[a], z[a]);
+        halves[a].add_scaled(&mut s_t_z, s, a, z[a]);
     }
-    d.j.transpose() * s_t_z + gamma_0 + d.b_plus_g
+    j_transpose_mul(&d.j, &s_t_z) + gamma_0 + d.b_plus_g
 }
 
 /// Which half of a row of S can be non-zero: the lab's rows are linear or angular, a student's may be
@@ -233,35 +232,36 @@ enum Half {
 }
 
 impl Half {
-    /// The half that `row` (a row of S) is non-zero in.
-    fn of(row: &Vector6<f64>) -> Self {
-        if row[3] == 0.0 && row[4] == 0.0 && row[5] == 0.0 {
+    /// The half that row `a` of `s` is non-zero in.
+    fn of(s: &Matrix6<f64>, a: usize) -> Self {
+        if s[(a, 3)] == 0.0 && s[(a, 4)] == 0.0 && s[(a, 5)] == 0.0 {
             Self::Linear
-        } else if row[0] == 0.0 && row[1] == 0.0 && row[2] == 0.0 {
+        } else if s[(a, 0)] == 0.0 && s[(a, 1)] == 0.0 && s[(a, 2)] == 0.0 {
             Self::Angular
         } else {
             Self::Both
         }
     }
 
-    /// row · v, in the order of nalgebra's `dot` over the non-zero half.
-    fn dot(self, row: &Vector6<f64>, v: &Vector6<f64>) -> f64 {
+    /// Row `a` of `s` · v, in the order of nalgebra's `dot`, over the non-zero half.
+    fn dot(self, s: &Matrix6<f64>, a: usize, v: &Vector6<f64>) -> f64 {
+        let term = |k: usize| s[(a, k)] * v[k];
         match self {
-            Self::Linear => row[0] * v[0] + row[1] * v[1] + row[2] * v[2],
-            Self::Angular => row[3] * v[3] + row[4] * v[4] + row[5] * v[5],
-            Self::Both => row.dot(v),
+            Self::Linear => term(0) + term(1) + term(2),
+            Self::Angular => term(3) + term(4) + term(5),
+            Self::Both => term(0) + term(1) + term(2) + term(3) + term(4) + term(5),
         }
     }
 
-    /// m row, column by column as nalgebra's product, over the row's non-zero half.
-    fn mul(self, m: &Matrix6<f64>, row: &Vector6<f64>) -> Vector6<f64> {
+    /// m (row `a` of `s`)ᵀ, column by column as nalgebra's product, over the row's non-zero half.
+    fn mul(self, m: &Matrix6<f64>, s: &Matrix6<f64>, a: usize) -> Vector6<f64> {
         let k = match self {
             Self::Linear => 0,
             Self::Angular => 3,
-            Self::Both => return m * row,
+            Self::Both => return m * s.row(a).transpose(),
         };
         let c = m.as_slice();
-        let (r0, r1, r2) = (row[k], row[k + 1], row[k + 2]);
+        let (r0, r1, r2) = (s[(a, k)], s[(a, k + 1)], s[(a, k + 2)]);
         let mut out = Vector6::zeros();
         for i in 0..6 {
             out[i] = c[6 * k + i] * r0 + c[6 * (k + 1) + i] * r1 + c[6 * (k + 2) + i] * r2;
@@ -269,17 +269,47 @@ impl Half {
         out
     }
 
-    /// out += row · scale over the row's non-zero half.
-    fn add_scaled(self, out: &mut Vector6<f64>, row: &Vector6<f64>, scale: f64) {
+    /// out += (row `a` of `s`)ᵀ · scale over the row's non-zero half.
+    fn add_scaled(self, out: &mut Vector6<f64>, s: &Matrix6<f64>, a: usize, scale: f64) {
         let range = match self {
             Self::Linear => 0..3,
             Self::Angular => 3..6,
             Self::Both => 0..6,
         };
         for i in range {
-            out[i] += row[i] * scale;
+            out[i] += s[(a, i)] * scale;
         }
     }
+}
+
+/// Jᵀ v for the wrist-centre Jacobian (its upper-right 3×3 block zero, not read), each entry summed in
+/// the order of nalgebra's `J.transpose() * v` (the zero block's products dropped), without forming Jᵀ.
+fn j_transpose_mul(j: &Jacobian, v: &Vector6<f64>) -> Joints {
+    let arm = |i: usize| {
+        j[(0, i)] * v[0]
+            + j[(1, i)] * v[1]
+            + j[(2, i)] * v[2]
+            + j[(3, i)] * v[3]
+            + j[(4, i)] * v[4]
+            + j[(5, i)] * v[5]
+    };
+    let wrist = |i: usize| j[(3, i)] * v[3] + j[(4, i)] * v[4] + j[(5, i)] * v[5];
+    Joints::new(arm(0), arm(1), arm(2), wrist(3), wrist(4), wrist(5))
+}
+
+/// J v for the wrist-centre Jacobian (its upper-right 3×3 block zero, not read), in the order of
+/// nalgebra's `J * v` (the zero block's products dropped).
+fn j_mul(j: &Jacobian, v: &Joints) -> Vector6<f64> {
+    let linear = |r: usize| j[(r, 0)] * v[0] + j[(r, 1)] * v[1] + j[(r, 2)] * v[2];
+    let angular = |r: usize| {
+        j[(r, 0)] * v[0]
+            + j[(r, 1)] * v[1]
+            + j[(r, 2)] * v[2]
+            + j[(r, 3)] * v[3]
+            + j[(r, 4)] * v[4]
+            + j[(r, 5)] * v[5]
+    };
+    Vector6::new(linear(0), linear(1), linear(2), angular(3), angular(4), angular(5))
 }
 
 /// M⁻¹ b for a symmetric 3×3 `m` (its lower triangle is read) by the root-free factor M = U D Uᵀ, in
