@@ -49,16 +49,30 @@ pub fn get_nonsingular_selection(kin: &Kinematics, locks: &Locks) -> Selection {
     } else {
         ([Vec3::x(), Vec3::y(), Vec3::z()], 3)
     };
-    // Built where it is returned (a finished matrix moved into the result is a `memory.copy` in wasm).
-    let mut selection = Selection { s: Matrix6::zeros(), rows: 0 };
-    let (s, row) = (&mut selection.s, &mut selection.rows);
-    for v in &linear.0[..linear.1] {
-        s.fixed_view_mut::<1, 3>(*row, 0).copy_from(&v.transpose());
-        *row += 1;
-    }
-    for w in &angular.0[..angular.1] {
-        s.fixed_view_mut::<1, 3>(*row, 3).copy_from(&w.transpose());
-        *row += 1;
-    }
-    selection
+    // Built in the return value from scalars: built in a local and moved there (as with `Matrix6::zeros`
+    // and rows copied in), it is a `memory.copy` in wasm. (The counts are at most 3 already: `min` shows
+    // the compiler that every index is in range, so no panic path keeps the matrix in memory.)
+    let (n_linear, n_angular) = (linear.1.min(3), angular.1.min(3));
+    let zero = Vec3::zeros();
+    let row = |r: usize| {
+        if r < n_linear {
+            (linear.0[r], zero)
+        } else if r - n_linear < n_angular {
+            (zero, angular.0[r - n_linear])
+        } else {
+            (zero, zero)
+        }
+    };
+    let [(l0, a0), (l1, a1), (l2, a2), (l3, a3), (l4, a4), (l5, a5)] =
+        [row(0), row(1), row(2), row(3), row(4), row(5)];
+    #[rustfmt::skip]
+    let s = Matrix6::new(
+        l0.x, l0.y, l0.z, a0.x, a0.y, a0.z,
+        l1.x, l1.y, l1.z, a1.x, a1.y, a1.z,
+        l2.x, l2.y, l2.z, a2.x, a2.y, a2.z,
+        l3.x, l3.y, l3.z, a3.x, a3.y, a3.z,
+        l4.x, l4.y, l4.z, a4.x, a4.y, a4.z,
+        l5.x, l5.y, l5.z, a5.x, a5.y, a5.z,
+    );
+    Selection { s, rows: n_linear + n_angular }
 }
