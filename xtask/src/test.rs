@@ -146,12 +146,16 @@ struct Early {
 }
 
 impl Early {
-    fn start(mut cmd: Command, log: PathBuf) -> Result<Self, String> {
+    /// Starts `cmd`; when it cannot, `cmd` is left to run in its turn as any other step.
+    fn start(cmd: &mut Command, log: PathBuf) -> Result<Self, String> {
         let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
         let err = file.try_clone().map_err(|e| format!("{}: {e}", log.display()))?;
         cmd.current_dir(root()).env("PATH", setup::path_with_cargo_bin()).stdout(file).stderr(err);
         let started = Instant::now();
-        let mut child = cmd.spawn().map_err(|e| e.to_string())?;
+        let mut child = cmd.spawn().map_err(|e| {
+            cmd.stdout(Stdio::inherit()).stderr(Stdio::inherit());
+            e.to_string()
+        })?;
         let handle = std::thread::spawn(move || {
             let (ok, cpu) = wait_with_cpu(&mut child);
             (ok, started.elapsed().as_secs_f64(), cpu)
@@ -436,9 +440,8 @@ pub fn command() -> Result<(), String> {
         for j in i + 1..steps.len() {
             let later = &mut steps[j];
             if later.early && early[j].is_none() && later.needs.iter().all(|&need| installs.is_ready(need)) {
-                let cmd = std::mem::replace(&mut later.cmd, Command::new("true"));
                 let log = log_dir.join(format!("step-{j}.log"));
-                match Early::start(cmd, log) {
+                match Early::start(&mut later.cmd, log) {
                     Ok(started) => {
                         println!("\nxtask: started early, in the background: {}", later.name);
                         early[j] = Some(started);
