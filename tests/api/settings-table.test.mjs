@@ -1,6 +1,7 @@
 // Every setting that settings() writes round-trips through setSettings() alone and changes nothing else;
 // each array of six also takes one number; a bad value throws an Error naming that setting (and index).
-// The core's settings_table test pins that these names are the settings table's (settings::FIELDS).
+// settings() writes its names by hand (crate/web/src/api/settings.rs) and setSettings() reads them through
+// the settings table (settings::FIELDS): the round trip below is what keeps the two lists the same.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import lab from './load.mjs';

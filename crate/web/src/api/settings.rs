@@ -3,8 +3,9 @@
 //! gives.
 //!
 //! Reading goes field by field through the table rather than through serde so that an error names the
-//! field, the index and the allowed range in the lab's words; the core's `settings_table` test pins that
-//! the table's names are serde's.
+//! field, the index and the allowed range in the lab's words. Writing names each field by hand, in the
+//! struct's order (the order serde wrote them in before); tests/api/settings-table.test.mjs round-trips
+//! every name written here through the table, which keeps the two lists the same.
 
 use super::convert::{
     ToJs, describe, get, is_plain_object, keys, object, read_array, read_number, short_string, to_js,
