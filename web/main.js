@@ -56,12 +56,17 @@ function showError(text) {
   status.textContent = 'Not running';
 }
 
-/** Main-thread time per frame over the last frames (simulation + scene + render submission). */
+/** Main-thread time per frame over the last frames (simulation + scene + render submission), and the same
+ *  over the frames among them that drew (on a software rasteriser the view draws at most 30 a second,
+ *  `view.maxDrawRate`, and an undrawn frame costs less). */
 const frameTimes = [];
 function frameStats() {
-  const sorted = [...frameTimes].sort((a, b) => a - b);
-  const at = (p) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] : 0);
-  return { frames: sorted.length, medianMs: at(0.5), p95Ms: at(0.95) };
+  const stats = (times) => {
+    const sorted = [...times].sort((a, b) => a - b);
+    const at = (p) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] : 0);
+    return { frames: sorted.length, medianMs: at(0.5), p95Ms: at(0.95) };
+  };
+  return { ...stats(frameTimes.map((f) => f.ms)), drawn: stats(frameTimes.filter((f) => f.drew).map((f) => f.ms)) };
 }
 
 /** What the status line says while the page draws: the renderer, and why it is not WebGPU after a fallback. */
@@ -178,7 +183,7 @@ async function boot() {
       return;
     }
     last = now;
-    frameTimes.push(performance.now() - begin);
+    frameTimes.push({ ms: performance.now() - begin, drew });
     if (frameTimes.length > 240) frameTimes.shift();
     if (first && drew) {
       first = false;

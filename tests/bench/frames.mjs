@@ -13,7 +13,9 @@
 //
 // Each of `RUNS` runs opens the page in a fresh tab (the first in a fresh browser: a cold cache); the
 // figures are the runs' medians, with the range. Prints JSON on the last line.
-import { startServer, launch, openLab } from '../e2e/harness.mjs';
+import fs from 'node:fs';
+import path from 'node:path';
+import { startServer, launch, openLab, root } from '../e2e/harness.mjs';
 
 const RUNS = Number(process.env.PUMA_LAB_FRAME_RUNS || 3);
 /** Seconds of frames per run, the arm kept moving. */
@@ -40,6 +42,53 @@ async function bootMarks(page) {
       firstFrameMs: mark('puma:first-frame'),
     };
   });
+}
+
+/** Frame time over `ms` of steady running (frameStats() then, over every frame and over the drawn ones)
+ *  and simulated seconds per wall-clock second. */
+async function steady(page, ms) {
+  return page.evaluate(async (wait) => {
+    const t0 = window.lab.state().time;
+    const w0 = performance.now();
+    await new Promise((r) => setTimeout(r, wait));
+    const stats = window.labView.frameStats();
+    return { ...stats, realTime: (window.lab.state().time - t0) / ((performance.now() - w0) / 1000) };
+  }, ms);
+}
+
+/** The frame time with student code running every tick (the reference student of the API tests, set
+ *  with `lab.setStudentCode`) against the lab's own solution on the same page, and the tick of each in
+ *  this browser (2000 ticks of the approach across the wrist lock, best of three). */
+async function studentCode(page) {
+  const source = fs.readFileSync(path.join(root, 'tests/api/students/reference.mjs'), 'utf8');
+  await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
+  const own = await steady(page, 4500);
+  await page.evaluate(async (src) => {
+    const url = URL.createObjectURL(new Blob([src], { type: 'text/javascript' }));
+    window.lab.setStudentCode({ ...(await import(url)) });
+    window.lab.loadPreset('approach-across-wrist');
+  }, source);
+  const student = await steady(page, 4500);
+  const tick = await page.evaluate(async (src) => {
+    const url = URL.createObjectURL(new Blob([src], { type: 'text/javascript' }));
+    const code = { ...(await import(url)) };
+    const Lab = window.lab.constructor;
+    const time = (c) => {
+      let best = Infinity;
+      for (let k = 0; k < 3; k++) {
+        const lab = new Lab();
+        lab.setStudentCode(c);
+        lab.loadPreset('approach-across-wrist');
+        const t0 = performance.now();
+        lab.step(2000);
+        best = Math.min(best, (performance.now() - t0) / 2000);
+        lab.free();
+      }
+      return best * 1000;
+    };
+    return { ownUs: time(null), studentUs: time(code) };
+  }, source);
+  return { own, student, tick };
 }
 
 /** Keeps the arm moving: a singular preset, reloaded every 1.5 s. */
@@ -77,13 +126,19 @@ const server = await startServer();
 const browser = await launch();
 const runs = [];
 let work;
+let maxDrawRate;
 try {
   for (let run = 0; run < RUNS; run++) {
     const { page } = await openLab(browser, server.url);
     const boot = await bootMarks(page);
     await keepMoving(page);
+    const [counts0, t0] = await page.evaluate(() => [window.labView.view.renderCounts?.() ?? null, performance.now()]);
     await page.waitForTimeout(SECONDS * 1000);
-    const stats = await page.evaluate(() => window.labView.frameStats());
+    const [countsEnd, t1] = await page.evaluate(() => [window.labView.view.renderCounts?.() ?? null, performance.now()]);
+    // The targets are judged on the frames that drew (on a software rasteriser at most 30 a second,
+    // `view.maxDrawRate`); an undrawn frame costs less, and every frame's figures are printed beside.
+    const { drawn, ...every } = await page.evaluate(() => window.labView.frameStats());
+    const stats = { ...drawn, every };
     const phases = await page.evaluate(() => window.labView.view.frameBreakdown());
     const fps = await page.evaluate(() => new Promise((done) => {
       let n = 0;
@@ -92,16 +147,18 @@ try {
       requestAnimationFrame(tick);
     }));
     const backend = await page.evaluate(() => `${window.labView.backend} (${window.labView.view.adapter})`);
+    maxDrawRate = await page.evaluate(() => window.labView.view.maxDrawRate);
     if (run === RUNS - 1) work = await browserWork(page, 3000);
     const counts1 = await page.evaluate(() => window.labView.view.renderCounts?.() ?? null);
-    runs.push({ ...stats, fps, phases, boot, backend, renders: counts1 });
+    const drawsPerSecond = counts0 && countsEnd ? (countsEnd.presented - counts0.presented) / ((t1 - t0) / 1000) : NaN;
+    runs.push({ ...stats, fps, drawsPerSecond, phases, boot, backend, renders: counts1 });
     await page.close();
   }
   const pick = (f) => runs.map(f);
   const med = { medianMs: median(pick((r) => r.medianMs)), p95Ms: median(pick((r) => r.p95Ms)) };
   const first = pick((r) => r.boot.firstFrameMs);
   console.log(`frame budget, headless Chromium, ${runs[0].backend}, arm moving, panel and plots on; ${RUNS} runs of ${SECONDS} s, medians (range):`);
-  console.log(`  main-thread time per frame: median ${med.medianMs.toFixed(2)} ms (${range(pick((r) => r.medianMs))}; target ≤ ${TARGET.medianMs} ms: ${verdict(med.medianMs, TARGET.medianMs)}), p95 ${med.p95Ms.toFixed(2)} ms (${range(pick((r) => r.p95Ms))}; target ≤ ${TARGET.p95Ms} ms: ${verdict(med.p95Ms, TARGET.p95Ms)}); ${median(pick((r) => r.fps)).toFixed(1)} frames/s delivered`);
+  console.log(`  main-thread time per frame: median ${med.medianMs.toFixed(2)} ms (${range(pick((r) => r.medianMs))}; target ≤ ${TARGET.medianMs} ms: ${verdict(med.medianMs, TARGET.medianMs)}), p95 ${med.p95Ms.toFixed(2)} ms (${range(pick((r) => r.p95Ms))}; target ≤ ${TARGET.p95Ms} ms: ${verdict(med.p95Ms, TARGET.p95Ms)}) over the frames that drew; over every frame ${median(pick((r) => r.every.medianMs)).toFixed(2)} / ${median(pick((r) => r.every.p95Ms)).toFixed(2)} ms; ${median(pick((r) => r.fps)).toFixed(1)} animation frames/s, ${median(pick((r) => r.drawsPerSecond)).toFixed(1)} drawn/s (cap ${maxDrawRate} on this rasteriser)`);
   const names = Object.keys(runs[0].phases);
   if (runs[0].renders) {
     const unchanged = median(pick((r) => r.renders.unchanged / (r.renders.unchanged + r.renders.presented)));
@@ -112,7 +169,12 @@ try {
   if (work) {
     console.log(`  the browser's main-thread work per frame outside the callback (trace of the last run, no target): style and layout ${work.styleLayoutMs.toFixed(2)} ms, paint ${work.paintMs.toFixed(2)} ms, compositor commit ${work.commitMs.toFixed(2)} ms (of it reading the WebGL canvas back: ${work.canvasReadbackMs.toFixed(2)} ms); the callback itself ${work.callbackMs.toFixed(2)} ms under tracing`);
   }
-  console.log(JSON.stringify({ ...med, target: TARGET, firstFrameMs: median(first), runs, browserWork: work }));
+  const { page } = await openLab(browser, server.url);
+  const code = await studentCode(page);
+  await page.close();
+  const line = (x) => `median ${x.drawn.medianMs.toFixed(2)} ms, p95 ${x.drawn.p95Ms.toFixed(2)} ms over the frames that drew (every frame ${x.medianMs.toFixed(2)} / ${x.p95Ms.toFixed(2)}), ${x.realTime.toFixed(2)}× real time`;
+  console.log(`  with student code every tick (tests/api/students/reference.mjs, the approach across the wrist lock, no target): ${line(code.student)}; the lab's own on the same page ${line(code.own)}; the tick in Chromium ${code.tick.studentUs.toFixed(1)} µs against ${code.tick.ownUs.toFixed(1)} µs (${(code.tick.studentUs * 16.7 / 1000).toFixed(2)} ms per 60 Hz frame of 1 kHz ticks)`);
+  console.log(JSON.stringify({ ...med, target: TARGET, firstFrameMs: median(first), runs, browserWork: work, studentCode: code }));
 } finally {
   await browser.close();
   server.stop();

@@ -243,60 +243,15 @@ test('the code survives a reload, never runs by itself, and never reaches the pa
   });
 });
 
-/** Frame time and real-time ratio over `ms` of steady running: frameStats() over the frames drawn then,
- *  and simulated seconds per wall-clock second. */
-async function steady(page, ms) {
-  return page.evaluate(async (wait) => {
-    const t0 = window.lab.state().time;
-    const w0 = performance.now();
-    await new Promise((r) => setTimeout(r, wait));
-    const stats = window.labView.frameStats();
-    return { ...stats, realTime: (window.lab.state().time - t0) / ((performance.now() - w0) / 1000) };
-  }, ms);
-}
-
-const fmt = (s) => `frame median ${s.medianMs.toFixed(2)} ms, p95 ${s.p95Ms.toFixed(2)} ms over ${s.frames} frames, ${s.realTime.toFixed(2)}× real time`;
-
-test('screenshots at 1280×800 and 420 px with code running; frame time with a reference-like solution against the lab\'s own', async (t) => {
+test('screenshots at 1280×800 and 420 px with code running', async () => {
+  // (The frame time with this code against the lab's own is a figure of `cargo xtask bench`: tests/bench/frames.mjs.)
   const reference = fs.existsSync(referencePath) ? fs.readFileSync(referencePath, 'utf8') : null;
   for (const [name, options] of [['student-code-1280', { width: 1280, height: 800 }], ['student-code-420', { width: 420, height: 900 }]]) {
     await withLab(suite.browser, suite.server.url, options, async ({ page, errors }) => {
       await editorReady(page);
       const wide = options.width > 900;
-      // The lab's own solution first, on the same page (the baseline of the frame time; the frame stats
-      // keep the last 240 frames, so each measure waits longer than that).
-      if (wide) {
-        await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
-        t.diagnostic(`${name}, the lab's own solution: ${fmt(await steady(page, 4500))}`);
-      }
       if (reference) await setCode(page, reference);
       await runCode(page);
-      await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
-      if (wide) {
-        t.diagnostic(`${name}, ${reference ? 'the reference solution (tests/api/students)' : 'the template'}: ${fmt(await steady(page, 4500))}`);
-        // The tick itself in this browser, on a lab of the page's module: the page's code against the
-        // lab's own, 2000 ticks of the approach across the wrist lock, best of three.
-        const tick = await page.evaluate(async (src) => {
-          const url = URL.createObjectURL(new Blob([src], { type: 'text/javascript' }));
-          const code = { ...(await import(url)) };
-          const Lab = window.lab.constructor;
-          const time = (c) => {
-            let best = Infinity;
-            for (let k = 0; k < 3; k++) {
-              const lab = new Lab();
-              lab.setStudentCode(c);
-              lab.loadPreset('approach-across-wrist');
-              const t0 = performance.now();
-              lab.step(2000);
-              best = Math.min(best, (performance.now() - t0) / 2000);
-              lab.free();
-            }
-            return best * 1000;
-          };
-          return { own: time(null), student: time(code) };
-        }, reference ?? await page.evaluate(() => window.labCode.text()));
-        t.diagnostic(`${name}, tick in Chromium: the lab's own ${tick.own.toFixed(1)} µs, the JS code ${tick.student.toFixed(1)} µs (${(tick.student * 16.7 / 1000).toFixed(2)} ms per 60 Hz frame of 1 kHz ticks)`);
-      }
       await page.evaluate(() => window.lab.loadPreset('wrist-lock'));
       await page.waitForFunction(() => document.querySelectorAll('[data-code-insight] table').length >= 2);
       await page.evaluate(() => document.querySelector('[data-code-section]').scrollIntoView());

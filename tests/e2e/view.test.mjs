@@ -275,3 +275,41 @@ test('a paused view is not drawn again while nothing in it changes, stays on scr
     assert.deepEqual(errors, [], errors.join('\n'));
   });
 });
+
+test('on a software rasteriser a moving arm is drawn at most 30 times a second while the lab steps in real time; setMaxDrawRate lifts the cap, a bad rate is refused', async () => {
+  await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
+    const view = () => page.evaluate(() => ({ rate: window.labView.view.maxDrawRate, software: window.labView.view.renderScale < 1 }));
+    assert.deepEqual(await view(), { rate: 30, software: true }, 'SwiftShader is a software rasteriser: drawn at most 30 frames/s');
+    // One second of animation frames with the arm moving: what was drawn, what the cap left, simulated time.
+    const second = () => page.evaluate(() => new Promise((done) => {
+      window.lab.loadPreset('ready-all-three');
+      const v = window.labView.view;
+      const c0 = v.renderCounts();
+      const start = performance.now();
+      let frames = 0;
+      const tick = () => {
+        frames++;
+        if (performance.now() - start < 1000) return requestAnimationFrame(tick);
+        const c1 = v.renderCounts();
+        done({ frames, presented: c1.presented - c0.presented, paced: c1.paced - c0.paced,
+          simulated: window.lab.state().time, seconds: (performance.now() - start) / 1000 });
+      };
+      requestAnimationFrame(tick);
+    }));
+    const capped = await second();
+    const seen = JSON.stringify(capped);
+    assert.ok(capped.presented <= 30 * capped.seconds * 1.1 + 2, `at most 30 draws a second: ${seen}`);
+    assert.ok(capped.presented >= 5, `the moving arm is still drawn: ${seen}`);
+    assert.ok(capped.simulated >= 0.5 * capped.seconds, `the lab steps in real time whatever is drawn: ${seen}`);
+    // Uncapped, no frame is left undrawn.
+    await page.evaluate(() => window.labView.view.setMaxDrawRate(1000));
+    const uncapped = await second();
+    assert.equal(uncapped.paced, 0, `no frame left undrawn at 1000: ${JSON.stringify(uncapped)}`);
+    for (const [bad, reason] of [[0, /rate = 0 is out of range \[1, 1000\]/], [1001, /rate = 1001 is out of range \[1, 1000\]/], [Number.NaN, /rate = NaN is not a finite number/]]) {
+      const refused = await page.evaluate((r) => { try { window.labView.view.setMaxDrawRate(r); return ''; } catch (e) { return e.message; } }, bad);
+      assert.match(refused, reason, `setMaxDrawRate(${bad}) is refused with the reason: '${refused}'`);
+    }
+    assert.equal((await view()).rate, 1000, 'a refused rate changes nothing');
+    assert.deepEqual(errors, [], errors.join('\n'));
+  });
+});

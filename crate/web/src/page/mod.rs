@@ -44,6 +44,43 @@ fn install_panic_hook() {
 /// halved headless, and the browser's upscaling softens the picture only slightly. GPUs draw at 1.
 pub const SOFTWARE_RENDER_SCALE: f64 = 0.75;
 
+/// Frames drawn per second at most on a software rasteriser. There a drawn frame costs the CPU the
+/// simulation and the browser share: the rasteriser's threads, the compositor reading the WebGL canvas
+/// back, and the main thread waiting for it. Headless on two cores, a page with the arm moving kept 1.4
+/// cores busy at 60 frames/s, about 0.95 at 30. The simulation, the panel and the input still run every
+/// animation frame; only the drawing is paced. GPUs draw every animation frame (`UNCAPPED_DRAW_RATE`).
+pub const SOFTWARE_MAX_DRAW_RATE: f64 = 30.0;
+
+/// The draw-rate cap that never skips an animation frame (and the highest `setMaxDrawRate` takes).
+pub const UNCAPPED_DRAW_RATE: f64 = 1000.0;
+
+/// The draw-rate cap's credit: each animation frame earns the draws its time allows (`rate` per second,
+/// at most one banked), a draw spends one, and a frame draws from 0.9 on. The average rate is then the
+/// cap whatever the animation frames' rate and jitter (at 60 Hz and a cap of 30 every other frame draws;
+/// at 40 Hz three frames in four), and a draw never waits more than a frame past its time.
+#[derive(Clone, Copy, Debug)]
+struct DrawPacer {
+    credit: f64,
+    last_frame: f64,
+}
+
+impl DrawPacer {
+    const NEW: Self = Self { credit: 1.0, last_frame: f64::NEG_INFINITY };
+
+    /// Whether the frame at `now` [ms] is due to draw at `rate` frames/s at most.
+    fn due(&mut self, now: f64, rate: f64) -> bool {
+        let earned = (now - self.last_frame).max(0.0) * rate / 1000.0;
+        self.last_frame = now;
+        self.credit = (self.credit + earned).min(1.0);
+        self.credit >= 0.9
+    }
+
+    /// A frame was drawn.
+    fn drew(&mut self) {
+        self.credit -= 1.0;
+    }
+}
+
 #[wasm_bindgen]
 extern "C" {
     /// `performance.now()` [ms].
@@ -86,6 +123,11 @@ pub struct View {
     size: (f64, f64),
     /// Drawing-buffer pixels per device pixel (below 1 on a software rasteriser).
     render_scale: f64,
+    /// Frames drawn per second at most (`SOFTWARE_MAX_DRAW_RATE` on a software rasteriser), its pacing,
+    /// and the frames the cap left undrawn.
+    max_draw_rate: f64,
+    pacer: DrawPacer,
+    paced: u64,
     /// The shareable link's hash as last written (or restored), without `#`; `None` until the first frame
     /// has restored the page's own hash.
     hash: Option<String>,
@@ -111,6 +153,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
     let gpu = Gpu::new(canvas.clone()).await?;
     mark("puma:device");
     let render_scale = if gpu.software { SOFTWARE_RENDER_SCALE } else { 1.0 };
+    let max_draw_rate = if gpu.software { SOFTWARE_MAX_DRAW_RATE } else { UNCAPPED_DRAW_RATE };
     // The page's frame loop reads `lost` after each frame and stops with a message.
     let device_lost = std::sync::Arc::new(std::sync::Mutex::new(None));
     let lost = std::sync::Arc::clone(&device_lost);
@@ -145,6 +188,9 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         panel,
         size,
         render_scale,
+        max_draw_rate,
+        pacer: DrawPacer::NEW,
+        paced: 0,
         hash: None,
         hash_seen: None,
         frames: 0,
@@ -268,8 +314,26 @@ impl View {
         Ok(())
     }
 
+    /// Frames drawn per second at most: `SOFTWARE_MAX_DRAW_RATE` (30) on a software rasteriser,
+    /// `UNCAPPED_DRAW_RATE` (1000: every animation frame) on a GPU. The simulation and the panel run every
+    /// animation frame whatever the cap.
+    #[wasm_bindgen(getter, js_name = maxDrawRate)]
+    pub fn max_draw_rate(&self) -> f64 {
+        self.max_draw_rate
+    }
+
+    /// Sets the frames drawn per second at most (1 to 1000; 1000 draws every animation frame).
+    #[wasm_bindgen(js_name = setMaxDrawRate)]
+    pub fn set_max_draw_rate(&mut self, rate: f64) -> Result<(), JsError> {
+        puma_core::error::check_range("rate", None, rate, 1.0, UNCAPPED_DRAW_RATE)
+            .map_err(|e| crate::api::convert::js_error("View.setMaxDrawRate", &e))?;
+        self.max_draw_rate = rate;
+        Ok(())
+    }
+
     /// One animation frame: applies the queued input, steps `lab` by `elapsed` real seconds at its servo
-    /// rate (at most `session::MAX_FRAME_TIME`), builds the scene and draws it. Returns whether a frame was drawn.
+    /// rate (at most `session::MAX_FRAME_TIME`), builds the scene and draws it when a draw is due
+    /// (`maxDrawRate`). Returns whether a frame was drawn.
     pub fn frame(&mut self, lab: &mut JsLab, elapsed: f64) -> bool {
         let t_start = now();
         // `window.lab` holds the lab between frames, so that scripts drive the lab the page shows; the
@@ -336,7 +400,16 @@ impl View {
             Overlays { gizmo, ghost, comparison, push, locks: lab.locks(), trail: &self.trail_buffer };
         self.scene.build_with(&kin, &overlays);
         let t_scene = now();
-        let drew = self.draw();
+        let drew = if self.pacer.due(t_start, self.max_draw_rate) {
+            let drew = self.draw();
+            if drew {
+                self.pacer.drew();
+            }
+            drew
+        } else {
+            self.paced += 1;
+            false
+        };
         let t_end = now();
         self.phases.push([t_start, t_input, t_sim, t_panel, t_plots, t_scene, t_end]);
         drew

@@ -120,13 +120,15 @@ impl View {
         out
     }
 
-    /// Frames drawn and presented, and frames not drawn because the canvas showed them already (nothing
-    /// in the scene, the camera or the canvas size changed): `{ presented, unchanged }`.
+    /// Frames drawn and presented, frames not drawn because the canvas showed them already (nothing in
+    /// the scene, the camera or the canvas size changed), and animation frames left undrawn by the draw
+    /// rate's cap (`maxDrawRate`): `{ presented, unchanged, paced }`.
     #[wasm_bindgen(js_name = renderCounts)]
     pub fn render_counts(&self) -> Object {
         let out = Object::new();
         crate::api::convert::set(&out, "presented", &(self.renderer.presented as f64).into());
         crate::api::convert::set(&out, "unchanged", &(self.renderer.unchanged_frames as f64).into());
+        crate::api::convert::set(&out, "paced", &(self.paced as f64).into());
         out
     }
 
