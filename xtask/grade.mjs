@@ -8,8 +8,9 @@
 // at import, never finishes importing, or exports none of the three functions fails every scenario with
 // that reason), then one that runs the scenarios one by one. A scenario that does not finish within the
 // timeout (an endless loop in the student's code) has its worker terminated and fails with that reason;
-// a fresh worker runs the next. Nothing the student's code does can crash the grader: it always writes a
-// report and exits 0 once it has one (2 for a usage error).
+// a fresh worker runs the next (after the first timeout, a spare one loads while each scenario runs).
+// Nothing the student's code does can crash the grader: it always writes a report and exits 0 once it
+// has one (2 for a usage error).
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -162,9 +163,14 @@ async function gradeAll(options, names, descriptions) {
 
   const scenarios = [];
   let current = null;
+  // Once a scenario has timed out, a spare worker starts (the lab's module and the code loaded) while the
+  // next one runs, so that each later timeout goes on at once.
+  let spare = null;
+  let keepSpare = false;
   for (const name of names) {
     if (!current) {
-      current = start({ ...data, task: 'grade' }, options.timeout);
+      current = spare ?? start({ ...data, task: 'grade' }, options.timeout);
+      spare = keepSpare ? start({ ...data, task: 'grade' }, options.timeout) : null;
       const ready = await current.first;
       if (!ready.ready) {
         scenarios.push(failing(name, descriptions[name], ready.failed ?? 'the grading worker did not start'));
@@ -183,11 +189,13 @@ async function gradeAll(options, names, descriptions) {
     const why = answer.timedOut
       ? `timed out: the scenario did not finish within ${options.timeout} s (an endless loop in the code?)`
       : `the grader could not run it: ${answer.error ?? answer.failed}`;
+    if (answer.timedOut) keepSpare = true;
     scenarios.push(failing(name, descriptions[name], why));
     current.worker.terminate();
     current = null;
   }
   current?.worker.terminate();
+  spare?.worker.terminate();
   return { imported: imported.imported, scenarios };
 }
 

@@ -158,10 +158,10 @@ test('cargo xtask grade: modules that throw or hang at import, or export nothing
 });
 
 test('cargo xtask grade: an endless loop times out per scenario, a throw is reported, grading goes on', () => {
-  const loop = runGrader([fixture('endless-loop.mjs'), '--random', '0', '--timeout', '1']);
-  const timedOut = loop.results.tests.filter((t) => /timed out: the scenario did not finish within 1 s/.test(t.output));
+  const loop = runGrader([fixture('endless-loop.mjs'), '--random', '0', '--timeout', '0.5']);
+  const timedOut = loop.results.tests.filter((t) => /timed out: the scenario did not finish within 0.5 s/.test(t.output));
   // getEscapeTorque runs once a lock is set, which every scenario of the suite reaches; each one is cut
-  // off after 1 s and the next still runs (in a fresh worker).
+  // off after 0.5 s and the next still runs (in a fresh worker, loaded while the last one looped).
   assert.equal(timedOut.length, 12, loop.stdout);
   assert.equal(loop.results.score, 0);
   const throwing = runGrader([fixture('throws.mjs'), '--random', '0']);

@@ -48,35 +48,56 @@ function failing(name, message) {
   };
 }
 
-/** One graded scenario per message from a worker; a fresh worker after a timeout. */
+/** The next message of `worker` within `limit` [ms]: its data, `{ type: 'failed' }` when the worker
+ *  failed, or null when it did not answer in time. */
+function answer(worker, limit) {
+  return new Promise((resolve) => {
+    const timer = setTimeout(() => resolve(null), limit);
+    worker.onmessage = ({ data }) => {
+      clearTimeout(timer);
+      resolve(data);
+    };
+    worker.onerror = (event) => {
+      clearTimeout(timer);
+      event.preventDefault();
+      resolve({ type: 'failed', message: `the grading worker failed: ${event.message}` });
+    };
+  });
+}
+
+/** A grading worker with `text` loaded: `{ worker, failure }`, the worker null and the reason in
+ *  `failure` when the code did not load. */
+async function launch(text) {
+  const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  worker.postMessage({ type: 'load', text });
+  const loaded = await answer(worker, LOAD_LIMIT_MS);
+  if (loaded?.type === 'loaded') return { worker, failure: null };
+  worker.terminate();
+  return {
+    worker: null,
+    failure: loaded ? loaded.message : `your code did not finish loading within ${LOAD_LIMIT_MS / 1000} s (an endless loop at its top level?)`,
+  };
+}
+
+/** One graded scenario per message from a worker; a fresh worker after a timeout. Once a scenario has
+ *  timed out, a spare worker loads the code while the next scenario runs, so that each later timeout
+ *  goes on at once instead of waiting for a new worker to load the lab's module and the code. */
 class Grader {
   constructor(text) {
     this.text = text;
     this.worker = null;
+    this.spare = null;
+    this.keepSpare = false;
   }
 
+  /** Takes the spare worker (or loads one) and starts the next spare when one is kept; returns why the
+   *  code did not load, or null. */
   async start() {
-    this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-    this.worker.postMessage({ type: 'load', text: this.text });
-    const answer = await this.next(LOAD_LIMIT_MS);
-    if (answer?.type === 'loaded') return null;
-    this.stop();
-    return answer ? answer.message : `your code did not finish loading within ${LOAD_LIMIT_MS / 1000} s (an endless loop at its top level?)`;
-  }
-
-  next(limit) {
-    return new Promise((resolve) => {
-      const timer = setTimeout(() => resolve(null), limit);
-      this.worker.onmessage = ({ data }) => {
-        clearTimeout(timer);
-        resolve(data);
-      };
-      this.worker.onerror = (event) => {
-        clearTimeout(timer);
-        event.preventDefault();
-        resolve({ type: 'failed', message: `the grading worker failed: ${event.message}` });
-      };
-    });
+    const next = this.spare ?? launch(this.text);
+    this.spare = this.keepSpare ? launch(this.text) : null;
+    const { worker, failure } = await next;
+    this.worker = worker;
+    return failure;
   }
 
   async grade(name) {
@@ -85,19 +106,24 @@ class Grader {
       if (failure) return failing(name, failure);
     }
     this.worker.postMessage({ type: 'grade', name, seed: SEED, random: RANDOM });
-    const answer = await this.next(SCENARIO_LIMIT_MS);
-    if (answer?.type === 'graded') return answer.scenario;
-    this.stop();
-    if (!answer) {
+    const graded = await answer(this.worker, SCENARIO_LIMIT_MS);
+    if (graded?.type === 'graded') return graded.scenario;
+    this.worker.terminate();
+    this.worker = null;
+    if (!graded) {
       state.timedOut.add(name);
+      this.keepSpare = true;
       return failing(name, `timed out: the scenario did not finish within ${SCENARIO_LIMIT_MS / 1000} s (an endless loop in your code?)`);
     }
-    return failing(name, answer.message);
+    return failing(name, graded.message);
   }
 
+  /** Ends the workers, the spare included. */
   stop() {
     this.worker?.terminate();
     this.worker = null;
+    this.spare?.then(({ worker }) => worker?.terminate());
+    this.spare = null;
   }
 }
 
