@@ -112,15 +112,33 @@ function parseArgs(argv) {
   return out;
 }
 
-/** Starts a worker; resolves with its first message, or a failure after `seconds`. */
-function start(data, seconds) {
+/** A grading worker that passed the import probe gets at least this long to load the lab and the code
+ *  again [s]: a slower start there is the machine's, not the code's. */
+const WORKER_START_SECONDS = 10;
+
+/** Starts a worker: `{ worker, first }`, `first` its first message (no time limit: see `within`). */
+function start(data) {
   const worker = new Worker(fileURLToPath(import.meta.url), { workerData: data, stdout: true, stderr: true });
   worker.stdout.resume();
   worker.stderr.resume();
-  return { worker, first: next(worker, seconds) };
+  return { worker, first: next(worker, null) };
 }
 
-/** The worker's next message, or `{ timedOut }` / `{ failed }` (it is then terminated). */
+/** The first message of a started worker within `seconds` from now (a spare's time starts when it is
+ *  needed, not when it was started), or `{ timedOut }` (it is then terminated). */
+function within({ worker, first }, seconds) {
+  let timer;
+  const limit = new Promise((resolve) => {
+    timer = setTimeout(() => {
+      worker.terminate();
+      resolve({ timedOut: true });
+    }, seconds * 1000);
+  });
+  return Promise.race([first, limit]).finally(() => clearTimeout(timer));
+}
+
+/** The worker's next message, or `{ timedOut }` after `seconds` (null: no limit) / `{ failed }` (it is
+ *  then terminated). */
 function next(worker, seconds) {
   return new Promise((resolve) => {
     const done = (value) => {
@@ -133,7 +151,7 @@ function next(worker, seconds) {
     const onMessage = (message) => done(message);
     const onError = (error) => done({ failed: describeThrown(error, workerData?.file) });
     const onExit = (code) => done({ failed: `the worker exited (code ${code})` });
-    const timer = setTimeout(() => {
+    const timer = seconds == null ? null : setTimeout(() => {
       worker.terminate();
       done({ timedOut: true });
     }, seconds * 1000);
@@ -153,8 +171,8 @@ function failing(name, description, message) {
 async function gradeAll(options, names, descriptions) {
   const data = { file: options.own ? null : path.resolve(options.file), seed: options.seed, random: options.random };
   // First the import alone: a module that fails there fails every scenario for that reason.
-  const probe = start({ ...data, task: 'import' }, options.timeout);
-  const imported = await probe.first;
+  const probe = start({ ...data, task: 'import' });
+  const imported = await within(probe, options.timeout);
   probe.worker.terminate();
   let failure = null;
   if (imported.timedOut) failure = `importing the module did not finish within ${options.timeout} s`;
@@ -169,9 +187,9 @@ async function gradeAll(options, names, descriptions) {
   let keepSpare = false;
   for (const name of names) {
     if (!current) {
-      current = spare ?? start({ ...data, task: 'grade' }, options.timeout);
-      spare = keepSpare ? start({ ...data, task: 'grade' }, options.timeout) : null;
-      const ready = await current.first;
+      current = spare ?? start({ ...data, task: 'grade' });
+      spare = keepSpare ? start({ ...data, task: 'grade' }) : null;
+      const ready = await within(current, Math.max(options.timeout, WORKER_START_SECONDS));
       if (!ready.ready) {
         scenarios.push(failing(name, descriptions[name], ready.failed ?? 'the grading worker did not start'));
         current.worker.terminate();
