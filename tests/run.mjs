@@ -15,7 +15,7 @@ import { spec } from 'node:test/reporters';
 
 /** The files of each folder that take longest, slowest first (measured 2026-12-16); the rest take less. */
 const SLOWEST = {
-  'tests/api': ['grading', 'grading-marks', 'student-code'],
+  'tests/api': ['grading-marks', 'student-code', 'grade-cli', 'grading'],
   'tests/e2e': ['panel', 'student-code', 'view', 'honest', 'grading', 'guided', 'review', 'stopped', 'keyboard', 'gizmo'],
 };
 
@@ -40,4 +40,18 @@ const atOnce = Number(process.env.PUMA_LAB_TEST_FILES_AT_ONCE) || 2;
 
 const stream = run({ files, concurrency: atOnce });
 stream.on('test:fail', () => { process.exitCode = 1; });
+// Each file's time (its top-level tests' durations, summed), printed last: what SLOWEST is kept by.
+const fileMs = new Map();
+for (const event of ['test:pass', 'test:fail']) {
+  stream.on(event, (data) => {
+    if (data.nesting !== 0 || !data.file) return;
+    fileMs.set(data.file, (fileMs.get(data.file) ?? 0) + (data.details?.duration_ms ?? 0));
+  });
+}
+process.on('exit', () => {
+  const slowest = [...fileMs].sort((a, b) => b[1] - a[1]).slice(0, 12);
+  if (slowest.length > 1) {
+    console.log(`files by time: ${slowest.map(([f, ms]) => `${path.basename(f).replace(/\.test\.mjs$/, '')} ${(ms / 1000).toFixed(1)} s`).join(', ')}`);
+  }
+});
 stream.compose(spec).pipe(process.stdout);
