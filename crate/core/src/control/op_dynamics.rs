@@ -7,7 +7,7 @@ use super::detection::{Locks, Weights};
 use super::get_nonsingular_selection::Selection;
 use super::pseudo_inverse::pseudo_inverse;
 use crate::math::{Jacobian, Joints, Mat3, Vec3};
-use crate::model::cholesky::Cholesky6;
+use crate::model::cholesky::solve_padded;
 use crate::model::tick::{Algorithms, Dynamics};
 use nalgebra::{Matrix6, Vector6};
 
@@ -165,8 +165,8 @@ impl TaskInertia {
 /// one n′×n′ Cholesky solve instead of Λ_r's inverse and the 6×6 products of J_r, and only S's n′ rows
 /// enter the products (M symmetric, so its upper triangle is computed once). The same algebra, so the
 /// result differs from the reference form only by rounding; a rank-deficient M takes the same
-/// least-squares fallback. The products skip the zero half of each row of S (`Half`), and for n′ ≤ 3 the
-/// factor is the 3×3 block's (`solve_spd3`): both give the 6×6 forms' values bit for bit.
+/// least-squares fallback. The products skip the zero half of each row of S (`Half`), and the factor is
+/// the n′×n′ block's (`solve_padded`, at least 3×3): both give the 6×6 forms' values bit for bit.
 pub fn op_dynamics_singular_shared(
     d: &Dynamics,
     task_inertia: &mut TaskInertia,
@@ -191,23 +191,8 @@ pub fn op_dynamics_singular_shared(
             m[(b, a)] = value;
         }
     }
-    let z = if rows <= 3 {
-        // The n′×n′ block alone: the same result as the 6×6 factor, bit for bit (`solve_spd3`).
-        let block = Mat3::new(
-            m[(0, 0)],
-            m[(0, 1)],
-            m[(0, 2)],
-            m[(1, 0)],
-            m[(1, 1)],
-            m[(1, 2)],
-            m[(2, 0)],
-            m[(2, 1)],
-            m[(2, 2)],
-        );
-        solve_spd3(&block, &Vec3::new(y[0], y[1], y[2])).map(|z| Vector6::new(z.x, z.y, z.z, 0.0, 0.0, 0.0))
-    } else {
-        Cholesky6::new(&m).map(|factor| factor.solve(&y))
-    };
+    // The n′×n′ block alone: the same result as the padded 6×6 factor, bit for bit (`solve_padded`).
+    let z = solve_padded(&m, &y, rows);
     // J_r lost rank (a combination the selection does not cover): least squares instead.
     let z = z.unwrap_or_else(|| pseudo_inverse(&m, 1e-12) * y);
     // Sᵀ z over the n′ rows (S's rows past n′ are zero).
@@ -310,43 +295,6 @@ fn j_mul(j: &Jacobian, v: &Joints) -> Vector6<f64> {
             + j[(r, 5)] * v[5]
     };
     Vector6::new(linear(0), linear(1), linear(2), angular(3), angular(4), angular(5))
-}
-
-/// M⁻¹ b for a symmetric 3×3 `m` (its lower triangle is read) by the root-free factor M = U D Uᵀ, in
-/// the operation order of `Cholesky6` on M padded with the identity (its pivots 1 and its zero entries
-/// change nothing there), so the result is bit for bit that of the 6×6 factor, at a fraction of its cost;
-/// `None` when M is not positive definite (a pivot ≤ 0 or not finite), as `Cholesky6::new`.
-fn solve_spd3(m: &Mat3, b: &Vec3) -> Option<Vec3> {
-    let pivot_ok = |p: f64| p > 0.0 && p.is_finite();
-    // L D Lᵀ with rows and columns reversed (index 2 first), as `cholesky_unrolled.rs`.
-    let p0 = m[(2, 2)];
-    if !pivot_ok(p0) {
-        return None;
-    }
-    let d0 = 1.0 / p0;
-    let l10 = m[(2, 1)] * d0;
-    let l20 = m[(2, 0)] * d0;
-    let u10 = l10 * p0;
-    let p1 = m[(1, 1)] - l10 * u10;
-    if !pivot_ok(p1) {
-        return None;
-    }
-    let d1 = 1.0 / p1;
-    let l21 = (m[(1, 0)] - l20 * u10) * d1;
-    let u20 = l20 * p0;
-    let u21 = l21 * p1;
-    let p2 = m[(0, 0)] - l20 * u20 - l21 * u21;
-    if !pivot_ok(p2) {
-        return None;
-    }
-    let d2 = 1.0 / p2;
-    let y0 = b.z;
-    let y1 = b.y - l10 * y0;
-    let y2 = b.x - l20 * y0 - l21 * y1;
-    let w2 = y2 * d2;
-    let w1 = y1 * d1 - l21 * w2;
-    let w0 = y0 * d0 - l10 * w1 - l20 * w2;
-    Some(Vec3::new(w2, w1, w0))
 }
 
 /// The blend of the laws of every subset of locks (the lab's improvement on switching at the flags):

@@ -3,7 +3,7 @@
 //! A⁻¹. No square roots, and U⁻¹ keeps the zeros of the wrist-centre Jacobian's linear rows, which
 //! `j_a_inv_j_t` uses. nalgebra's generic factor costs more than the closed-form A itself in wasm.
 
-use super::cholesky_unrolled::{factor, j_a_inv_j_t, solve};
+use super::cholesky_unrolled::{factor, j_a_inv_j_t, solve, solve_spd3, solve_spd4, solve_spd5};
 use crate::math::{Jacobian, Joints, MassMatrix};
 
 /// U and D of A = U D Uᵀ, stored as the L D Lᵀ of A with reversed rows and columns.
@@ -47,5 +47,18 @@ impl Cholesky6 {
     /// of the linear velocity) is zero and is not read: symmetric, by the factor's half solves only.
     pub fn j_a_inv_j_t(&self, j: &Jacobian) -> Jacobian {
         j_a_inv_j_t(&self.l, &self.inv_diag, j)
+    }
+}
+
+/// M⁻¹ b for a symmetric `m` that is the identity past its leading n×n block and a `b` that is zero past
+/// n (1 ≤ n ≤ 6; the singular law's S Λ⁻¹ Sᵀ and S x for n′ = n): `Cholesky6::new(m)` and its solve, bit
+/// for bit, with the padding's exact zeros left out (the block of at least 3×3 alone, factored and solved
+/// in one). `None` when `m` is not positive definite (a pivot ≤ 0 or not finite).
+pub fn solve_padded(m: &MassMatrix, b: &Joints, n: usize) -> Option<Joints> {
+    match n {
+        0..=3 => solve_spd3(m, b),
+        4 => solve_spd4(m, b),
+        5 => solve_spd5(m, b),
+        _ => Cholesky6::new(m).map(|factor| factor.solve(b)),
     }
 }
