@@ -10,7 +10,10 @@ recursions for b + G and G, carried out on an expression graph (`expr.py`) whose
 exact fraction, so that the zeros of the model (the zero offsets and link lengths, the centres of mass on
 the axes, link 1's mass folded into the base, the three wrist axes through one point, α = 0 or ±π/2)
 vanish from the algebra, constants multiply out exactly, and equal subexpressions are one node (common
-subexpression elimination). What is left is written as straight-line code. The result is exact for these
+subexpression elimination), equality including sin² + cos² = 1 (each node's value is also kept as a
+polynomial reduced by it: a subexpression that is a constant becomes that constant, and one that is a
+multiple of an earlier one becomes a product with it; the symmetric inertias of links 4–6 fold this way).
+What is left is written as straight-line code. The result is exact for these
 parameters (the same algebra, not an approximation); `tests/closed_form_dynamics.rs` checks it against
 the general RNEA and CRBA of `dynamics.rs` on random states, to 1e-12.
 """
@@ -218,7 +221,8 @@ def main():
         "//! the generator (or `puma560.rs` and the generator's copy of its constants) and run it again. The",
         "//! expressions are the composite-rigid-body and Newton–Euler algorithms carried out symbolically in",
         "//! sin q_i, cos q_i and q̇_i with exact parameters (the model's zeros and unit factors fold away,",
-        "//! constants multiply out, equal subexpressions are computed once), in straight-line code:",
+        "//! constants multiply out, subexpressions equal up to a constant factor, sin² + cos² = 1 included,",
+        "//! are computed once), in straight-line code:",
         f"//! {mass_ops} floating-point operations for A, {bg_ops} for b + G, {g_ops} for G.",
         "//! `tests/closed_form_dynamics.rs` checks them against `dynamics.rs` on random states.",
         "",

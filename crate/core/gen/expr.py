@@ -1,4 +1,5 @@
-"""A tiny expression DAG: constants fold, x·0 = 0, x·1 = x, x + 0 = x, equal subexpressions are one node."""
+"""A tiny expression DAG: constants fold, x·0 = 0, x·1 = x, x + 0 = x, equal subexpressions are one node,
+and subexpressions equal by sin² + cos² = 1 are one node (or a constant)."""
 from fractions import Fraction
 
 _table = {}
@@ -6,7 +7,7 @@ _nodes = []
 
 
 class E:
-    __slots__ = ("op", "args", "value", "id", "uses")
+    __slots__ = ("op", "args", "value", "id", "uses", "poly")
 
     def __init__(self, op, args=(), value=None):
         self.op, self.args, self.value = op, args, value
@@ -24,12 +25,109 @@ class E:
     def __neg__(self): return neg(self)
 
 
+# ---- Each node's value as a polynomial in the symbols, reduced by sin² + cos² = 1. ----------------------
+# A polynomial is a dict from monomials (sorted tuples of (symbol, power)) to exact coefficients, with every
+# s_i of power at most 1 (s_i² is written 1 − c_i², which makes the form unique). Two nodes with the same
+# polynomial are one node, a node whose polynomial is a constant is that constant, and one whose
+# polynomial is a multiple of a kept node's is a product with that node: so the identity folds, e.g.
+# c·(k c) − s·(−k s) = k and c·(k s) − s·(k c) = 0. Polynomials past MAX_TERMS terms are not kept (their
+# nodes are compared by structure only).
+MAX_TERMS = 400
+_by_poly = {}
+
+
+def _reduce(monomial, coefficient, out):
+    """Adds coefficient · monomial to `out`, with each s_i² replaced by 1 − c_i²."""
+    for k, (name, power) in enumerate(monomial):
+        if name[0] == "s" and power >= 2:
+            cosine = "c" + name[1:]
+            rest = dict(monomial[:k] + monomial[k + 1:])
+            if power > 2:
+                rest[name] = power - 2
+            _reduce(tuple(sorted(rest.items())), coefficient, out)
+            rest[cosine] = rest.get(cosine, 0) + 2
+            _reduce(tuple(sorted(rest.items())), -coefficient, out)
+            return
+    total = out.get(monomial, 0) + coefficient
+    if total == 0:
+        out.pop(monomial, None)
+    else:
+        out[monomial] = total
+
+
+def _poly(op, args, value):
+    if op == "const":
+        return {(): value} if value != 0 else {}
+    if op == "sym":
+        return {((value, 1),): Fraction(1)}
+    polys = [a.poly for a in args]
+    if any(q is None for q in polys):
+        return None
+    if op == "neg":
+        return {m: -k for m, k in polys[0].items()}
+    if op in ("add", "sub"):
+        out = dict(polys[0])
+        sign = 1 if op == "add" else -1
+        for m, k in polys[1].items():
+            _reduce(m, sign * k, out)
+        return out if len(out) <= MAX_TERMS else None
+    if op == "mul":
+        if len(polys[0]) * len(polys[1]) > 8 * MAX_TERMS:
+            return None
+        out = {}
+        for m1, k1 in polys[0].items():
+            for m2, k2 in polys[1].items():
+                merged = dict(m1)
+                for name, power in m2:
+                    merged[name] = merged.get(name, 0) + power
+                _reduce(tuple(sorted(merged.items())), k1 * k2, out)
+        return out if len(out) <= MAX_TERMS else None
+    raise ValueError(op)
+
+
+def _key(poly):
+    """The polynomial up to a constant factor, and that factor (its first term's coefficient)."""
+    lead = poly[min(poly)]
+    return frozenset((m, k / lead) for m, k in poly.items()), lead
+
+
+_scaling = False
+
+
 def node(op, args=(), value=None):
     key = (op, tuple(a.id for a in args), value)
     hit = _table.get(key)
-    if hit is None:
-        hit = E(op, tuple(args), value)
-        _table[key] = hit
+    if hit is not None:
+        return hit
+    poly = _poly(op, args, value)
+    if poly is not None and op not in ("const", "sym"):
+        if not poly:
+            return const(0)
+        if len(poly) == 1 and () in poly:
+            return const(poly[()])
+        shape, lead = _key(poly)
+        kept = _by_poly.get(shape)
+        if kept is not None:
+            same, same_lead = kept
+            ratio = lead / same_lead
+            if ratio == 1:
+                _table[key] = same
+                return same
+            global _scaling
+            if not _scaling:
+                # A multiple of a kept node: one product (or negation) instead of this subexpression.
+                _scaling = True
+                try:
+                    scaled = neg(same) if ratio == -1 else mul(const(ratio), same)
+                finally:
+                    _scaling = False
+                _table[key] = scaled
+                return scaled
+    hit = E(op, tuple(args), value)
+    hit.poly = poly
+    _table[key] = hit
+    if poly is not None and poly:
+        _by_poly.setdefault(_key(poly)[0], (hit, _key(poly)[1]))
     return hit
 
 
