@@ -137,13 +137,44 @@ pub fn goal_configuration(kin: &Kinematics, q: &Joints, dx: &Vector6<f64>) -> Op
     nearest(q, &nearest_reachable(&p, q1, WORKSPACE_MARGIN), &r)
 }
 
+/// What `goal_configuration_of` keeps from tick to tick while the goal stays the same.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct GoalCache {
+    /// The goal's bits (position, then the quaternion's coordinates), the point solved for (the goal's
+    /// position pulled into the workspace) and R06; `None` before the first goal, and for a goal on the
+    /// waist axis, whose point depends on the current waist angle.
+    pulled: Option<([u64; 7], Vec3, Mat3)>,
+    /// The goal's solutions.
+    solutions: SolutionCache,
+}
+
 /// `goal_configuration` for the goal pose `goal` itself (the pose `dx` points to, without the rounding of
-/// going through the current pose and back), with the goal's solutions kept in `cache` while the goal
-/// stays the same: per tick only the nearest is picked.
-pub fn goal_configuration_of(q: &Joints, goal: &Pose, cache: &mut SolutionCache) -> Option<Joints> {
-    // The waist angle itself (within ±161°, so the atan2 of its sine and cosine would only round it).
-    let p = nearest_reachable(&goal.position, q[0], WORKSPACE_MARGIN);
-    cache.nearest(q, &p, goal.orientation.to_rotation_matrix().matrix())
+/// going through the current pose and back), with the goal's point, R06 and solutions kept in `cache`
+/// while the goal's bits stay the same: per tick only the nearest is picked.
+pub fn goal_configuration_of(q: &Joints, goal: &Pose, cache: &mut GoalCache) -> Option<Joints> {
+    let mut key = [0u64; 7];
+    for (k, x) in goal.position.as_slice().iter().enumerate() {
+        key[k] = x.to_bits();
+    }
+    for (k, x) in goal.orientation.coords.as_slice().iter().enumerate() {
+        key[3 + k] = x.to_bits();
+    }
+    let GoalCache { pulled, solutions } = cache;
+    let fresh;
+    let (p, r) = match pulled {
+        Some((kept, p, r)) if *kept == key => (&*p, &*r),
+        _ => {
+            // The waist angle itself (within ±161°, so the atan2 of its sine and cosine would only round
+            // it), read only for a goal on the waist axis (`nearest_reachable`).
+            fresh = (
+                nearest_reachable(&goal.position, q[0], WORKSPACE_MARGIN),
+                *goal.orientation.to_rotation_matrix().matrix(),
+            );
+            *pulled = (goal.position.xy().norm() > 1e-9).then_some((key, fresh.0, fresh.1));
+            (&fresh.0, &fresh.1)
+        }
+    };
+    solutions.nearest(q, p, r)
 }
 
 /// `get_escape_torque` (handout): Γ0 = A(−kv(q̇ − q̇_d)), q̇_d = (kp/kv) Δq clipped to dqMax.

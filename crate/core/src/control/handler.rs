@@ -5,12 +5,11 @@
 use super::Pose;
 use super::detection::{Detection, Locks};
 use super::gains::Gains;
-use super::get_escape_torque::{get_escape_torque, goal_configuration, goal_configuration_of};
+use super::get_escape_torque::{GoalCache, get_escape_torque, goal_configuration, goal_configuration_of};
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
 use super::laws::op_goto_selected;
 use super::op_dynamics::{TaskInertia, blend, op_dynamics_plain, op_dynamics_singular_shared};
 use crate::math::Joints;
-use crate::model::inverse_kinematics::SolutionCache;
 use crate::model::tick::{Algorithms, Dynamics};
 use crate::settings::Settings;
 use core::any::Any;
@@ -181,8 +180,8 @@ pub struct LabSolution {
     toward_goal: Option<Option<Joints>>,
     /// The pose the mode steers to at this tick, when told (`begin_tick`).
     goal: Option<Pose>,
-    /// The goal's solutions, kept across ticks.
-    solutions: SolutionCache,
+    /// The goal's point, R06 and solutions, kept across ticks.
+    solutions: GoalCache,
 }
 
 impl LabSolution {
