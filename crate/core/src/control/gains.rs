@@ -14,6 +14,26 @@ pub struct JointGains {
     pub kv: Joints,
     /// Joint velocity limits [rad/s].
     pub dq_max: Joints,
+    /// kp/kv where kv > 0, else 0 [1/s]: the velocity-saturated goto's rate per unit error, divided once
+    /// here instead of in every law that reads it (`JointGains::new` keeps it in step with kp and kv).
+    rate: Joints,
+}
+
+impl JointGains {
+    /// The gains `kp`, `kv` and limits `dq_max`.
+    pub fn new(kp: Joints, kv: Joints, dq_max: Joints) -> Self {
+        Self { kp, kv, dq_max, rate: rates(&kp, &kv) }
+    }
+
+    /// kp/kv of joint `i` where kv > 0, else 0 [1/s].
+    pub fn rate(&self, i: usize) -> f64 {
+        self.rate[i]
+    }
+}
+
+/// kp/kv entry by entry where kv > 0, else 0.
+fn rates(kp: &Vector6<f64>, kv: &Vector6<f64>) -> Vector6<f64> {
+    Vector6::from(core::array::from_fn(|i| if kv[i] > 0.0 { kp[i] / kv[i] } else { 0.0 }))
 }
 
 /// Operational-space gains (x, y, z, then rx, ry, rz) and the velocity limits of the gotos.
@@ -27,6 +47,20 @@ pub struct OpGains {
     pub v_max: f64,
     /// Angular velocity limit [rad/s].
     pub w_max: f64,
+    /// kp/kv where kv > 0, else 0 [1/s] (as `JointGains`'s, kept by `OpGains::new`).
+    rate: Vector6<f64>,
+}
+
+impl OpGains {
+    /// The gains `kp`, `kv` and the limits `v_max`, `w_max`.
+    pub fn new(kp: Vector6<f64>, kv: Vector6<f64>, v_max: f64, w_max: f64) -> Self {
+        Self { kp, kv, v_max, w_max, rate: rates(&kp, &kv) }
+    }
+
+    /// kp/kv of direction `i` where kv > 0, else 0 [1/s].
+    pub fn rate(&self, i: usize) -> f64 {
+        self.rate[i]
+    }
 }
 
 /// Whether and how OpDynamics treats singularities (`singularityHandling`, `singularityBlend`).
@@ -52,13 +86,8 @@ pub struct Gains {
 impl From<&Settings> for Gains {
     fn from(settings: &Settings) -> Self {
         Self {
-            joint: JointGains { kp: settings.kp_joint, kv: settings.kv_joint, dq_max: settings.dq_max },
-            op: OpGains {
-                kp: settings.kp_op,
-                kv: settings.kv_op,
-                v_max: settings.v_max,
-                w_max: settings.w_max,
-            },
+            joint: JointGains::new(settings.kp_joint, settings.kv_joint, settings.dq_max),
+            op: OpGains::new(settings.kp_op, settings.kv_op, settings.v_max, settings.w_max),
             handling: Handling { enabled: settings.singularity_handling, blend: settings.singularity_blend },
             dt: settings.dt(),
         }

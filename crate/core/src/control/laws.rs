@@ -17,8 +17,12 @@ pub fn joint_pd(q: &Joints, dq: &Joints, q_goal: &Joints, gains: &JointGains) ->
 /// q̇_d = (kp/kv) delta clipped per joint to dqMax (zero command when kv = 0) [rad/s²].
 pub fn joint_velocity_saturated(dq: &Joints, delta: &Joints, gains: &JointGains) -> Joints {
     Joints::from(core::array::from_fn(|i| {
-        let (kp, kv, limit) = (gains.kp[i], gains.kv[i], gains.dq_max[i]);
-        if kv > 0.0 { -kv * (dq[i] - finite_rate(kp / kv * delta[i]).clamp(-limit, limit)) } else { 0.0 }
+        let (kv, limit) = (gains.kv[i], gains.dq_max[i]);
+        if kv > 0.0 {
+            -kv * (dq[i] - finite_rate(gains.rate(i) * delta[i]).clamp(-limit, limit))
+        } else {
+            0.0
+        }
     }))
 }
 
@@ -69,10 +73,7 @@ fn clip_norm(v: Vec3, limit: f64) -> Vec3 {
 
 /// The unclipped desired twist (kp/kv) e of the velocity-saturated goto (zero where kv = 0).
 fn desired_twist(error: &Vector6<f64>, gains: &OpGains) -> Vector6<f64> {
-    Vector6::from(core::array::from_fn(|i| {
-        let ratio = if gains.kv[i] > 0.0 { gains.kp[i] / gains.kv[i] } else { 0.0 };
-        finite_rate(ratio * error[i])
-    }))
+    Vector6::from(core::array::from_fn(|i| finite_rate(gains.rate(i) * error[i])))
 }
 
 /// −kv(ẋ − ẋ_d) with ẋ_d's linear part clipped to vMax and its angular part to wMax.

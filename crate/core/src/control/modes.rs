@@ -130,11 +130,11 @@ pub fn command(
     // unstable at the servo rate (`stability.rs`), unchanged elsewhere.
     let stable_joint = || {
         let (kp, kv) = stable_gains(&joint.kp, &joint.kv, &joint_inertias(d), gains.dt);
-        JointGains { kp, kv, ..*joint }
+        JointGains::new(kp, kv, joint.dq_max)
     };
     let stable_op = || {
         let (kp, kv) = stable_op_gains(d, &op.kp, &op.kv, gains.dt);
-        OpGains { kp, kv, ..*op }
+        OpGains::new(kp, kv, op.v_max, op.w_max)
     };
     let mut op_dynamics = |f_prime: &Vector6<f64>, dx: &Vector6<f64>, twist: &Vector6<f64>| {
         let velocity_saturated = mode == Mode::Goto;
