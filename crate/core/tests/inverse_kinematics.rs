@@ -315,6 +315,42 @@ fn nearest_is_exactly_the_nearest_of_all_solutions() {
     assert!(pruned_branches_exist, "no goal had more than one arm branch: the test checks nothing");
 }
 
+/// `SolutionCache` skips its scan while q stays near where it last scanned: along walks of small steps
+/// (as ticks move q), straight across the switch between two solutions' regions among them, every pick is
+/// exactly `nearest`'s, and the walks do cross switches (else the test would check nothing).
+#[dual_test]
+fn solution_cache_picks_exactly_nearest_along_walks() {
+    let mut rng = Rng::new(2718);
+    let mut cache = SolutionCache::default();
+    let mut switches = 0;
+    for _ in 0..60 {
+        let goal = rng.q();
+        let (p, r) = pose(&goal);
+        let all = solutions(&p, &r, goal[3]);
+        // From one solution's neighbourhood straight to another's, in steps from 1e-4 to 1e-2 rad, then a
+        // random walk.
+        let (from, to) = match all.as_slice() {
+            [a, .., b] => (*a + rng.joints(0.05), *b + rng.joints(0.05)),
+            _ => (goal + rng.joints(0.3), rng.q()),
+        };
+        let mut q = from;
+        let mut last = None;
+        for step in 0..400 {
+            q = if step < 200 {
+                from + (to - from) * (step as f64 / 199.0)
+            } else {
+                let scale = 10f64.powf(rng.range(-4.0, -2.0));
+                q + rng.joints(scale)
+            };
+            let found = cache.nearest(&q, &p, &r);
+            assert_eq!(found, nearest(&q, &p, &r), "from {q:?} to the pose of {goal:?}");
+            switches += usize::from(last.is_some() && found != last);
+            last = found;
+        }
+    }
+    assert!(switches > 20, "only {switches} switches of the nearest solution: the walks check little");
+}
+
 /// `SolutionCache` keeps a goal's solutions while the goal is unchanged: from each of many configurations
 /// (the ticks of a run toward one goal, the q4 among them varying at the wrist lock, where it is not
 /// kept) it returns exactly, bit for bit, what `nearest` returns, and a goal changed in its last bit is

@@ -337,6 +337,9 @@ pub struct SolutionCache {
     /// The goal's bits and its solutions (in branch order), `None` for a goal whose solutions depend on
     /// q4; nothing before the first goal.
     kept: Option<([u64; 12], Option<JointSolutions>)>,
+    /// The last full scan of the kept solutions: from where (q), which was nearest, and how far q may move
+    /// from there [rad] with that one still the nearest.
+    pick: Option<(Joints, usize, f64)>,
 }
 
 impl SolutionCache {
@@ -356,18 +359,42 @@ impl SolutionCache {
             let depends_on_q4 = arms.iter().any(|arm| wrist_is_singular(arm, r_goal));
             // Off the wrist lock the given q4 is never read.
             self.kept = Some((key, (!depends_on_q4).then(|| solutions(p_goal, r_goal, f64::NAN))));
+            self.pick = None;
         }
         let Some((_, Some(all))) = &self.kept else {
             return nearest(q_current, p_goal, r_goal);
         };
-        // The first of the nearest in branch order, as `nearest` picks it.
-        let mut best: Option<(f64, Joints)> = None;
-        for q in all.iter() {
+        let all = all.as_slice();
+        // Within `reach` of the last scan's q the same solution is still the nearest (below), strictly, by
+        // far more than the scan's rounding: it is what the scan would pick.
+        if let Some((from, k, reach)) = self.pick
+            && (q_current - from).norm() < reach
+        {
+            return Some(all[k]);
+        }
+        // The first of the nearest in branch order, as `nearest` picks it, and the next nearest distance.
+        let mut best: Option<(f64, usize)> = None;
+        let mut second = f64::INFINITY;
+        for (k, q) in all.iter().enumerate() {
             let distance = (q - q_current).norm_squared();
             if best.is_none_or(|(d, _)| distance < d) {
-                best = Some((distance, *q));
+                if let Some((d, _)) = best {
+                    second = second.min(d);
+                }
+                best = Some((distance, k));
+            } else {
+                second = second.min(distance);
             }
         }
-        best.map(|(_, q)| q)
+        // Moving q by δ changes each distance by at most |δ| (the triangle inequality), so the nearest
+        // stays the nearest while 2|δ| < (second − nearest); a margin of 1e-9 of the distance keeps the
+        // pick clear of the scan's rounding (about 1e-16 of it).
+        // (With one solution it is the nearest from everywhere.)
+        self.pick = best.map(|(d, k)| {
+            let (nearest, next) = (d.sqrt(), second.sqrt());
+            let reach = if next.is_finite() { 0.5 * (next - nearest) - 1e-9 * next } else { f64::INFINITY };
+            (*q_current, k, reach)
+        });
+        best.map(|(_, k)| all[k])
     }
 }
