@@ -194,9 +194,21 @@ pub fn get_escape_torque(
     gains: &JointGains,
     goal: Option<&Joints>,
 ) -> Joints {
+    d.a * escape_acceleration(d, dx, locks, gains, goal)
+}
+
+/// The joint acceleration −kv(q̇ − q̇_d) [rad/s²] that `get_escape_torque` multiplies by A: A⁻¹ Γ0 without
+/// a solve (the singular law needs J A⁻¹ Γ0).
+pub fn escape_acceleration(
+    d: &Dynamics,
+    dx: &Vector6<f64>,
+    locks: &Locks,
+    gains: &JointGains,
+    goal: Option<&Joints>,
+) -> Joints {
     let delta = match goal {
         Some(q_goal) => q_goal - d.q,
         None => escape_displacement(&d.kin, &d.q, &d.dq, dx, locks),
     };
-    d.a * joint_velocity_saturated(&d.dq, &delta, gains)
+    joint_velocity_saturated(&d.dq, &delta, gains)
 }

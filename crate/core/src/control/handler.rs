@@ -5,7 +5,7 @@
 use super::Pose;
 use super::detection::{Detection, Locks};
 use super::gains::Gains;
-use super::get_escape_torque::{GoalCache, get_escape_torque, goal_configuration, goal_configuration_of};
+use super::get_escape_torque::{GoalCache, escape_acceleration, goal_configuration, goal_configuration_of};
 use super::get_nonsingular_selection::{Selection, get_nonsingular_selection};
 use super::laws::op_goto_selected;
 use super::op_dynamics::{TaskInertia, blend, op_dynamics_plain, op_dynamics_singular_shared};
@@ -65,6 +65,13 @@ pub trait SingularityHandler {
         f_prime: &Vector6<f64>,
         locks: &Locks,
     ) -> Result<Joints, HandlerError>;
+
+    /// A⁻¹ Γ0 [rad/s²] for the Γ0 the last `escape_torque` call returned, where the handler has it without
+    /// a solve (the lab's own Γ0 is A times a joint acceleration); by default `None`, and the singular law
+    /// solves for it.
+    fn escape_acceleration(&self) -> Option<Joints> {
+        None
+    }
 
     /// `OpDynamics`: the torque [N·m] for the desired wrist acceleration f′ [m/s²; rad/s²]. By default:
     /// the plain law with handling off or no flag set, else the singular law for the set flags.
@@ -145,6 +152,7 @@ fn singular_law<H: SingularityHandler + ?Sized>(
         Err(error) => return Err(error.clone()),
     };
     let gamma_0 = handler.escape_torque(input, f_prime, locks)?;
+    let a_inv_gamma_0 = handler.escape_acceleration();
     let f_prime = if input.velocity_saturated {
         op_goto_selected(input.dx, input.twist, &input.gains.op, &selection.s)
     } else {
@@ -154,6 +162,9 @@ fn singular_law<H: SingularityHandler + ?Sized>(
     Ok(match d.algorithms {
         Algorithms::ClosedForm => {
             let task_inertia = task_inertia.get_or_insert_with(|| TaskInertia::new(d));
+            if let Some(a_inv_gamma_0) = &a_inv_gamma_0 {
+                task_inertia.know_escape(d, &gamma_0, a_inv_gamma_0);
+            }
             op_dynamics_singular_shared(d, task_inertia, &f_prime, bias, selection, &gamma_0)
         }
         #[cfg(feature = "reference")]
@@ -175,9 +186,11 @@ fn singular_law<H: SingularityHandler + ?Sized>(
 /// tick to tick while the goal stays the same; without it, the goal is the pose the error points to.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LabSolution {
-    /// Γ0 toward the goal's own configuration, once solved for this tick; `Some(None)` when no
+    /// Γ0 toward the goal's own configuration and A⁻¹ Γ0, once solved for this tick; `Some(None)` when no
     /// configuration within the limits reaches the goal (then Γ0 is the per-lock fallback).
-    toward_goal: Option<Option<Joints>>,
+    toward_goal: Option<Option<(Joints, Joints)>>,
+    /// A⁻¹ Γ0 of the last Γ0 returned (`escape_acceleration`).
+    last_escape: Option<Joints>,
     /// The pose the mode steers to at this tick, when told (`begin_tick`).
     goal: Option<Pose>,
     /// The goal's point, R06 and solutions, kept across ticks.
@@ -189,6 +202,7 @@ impl LabSolution {
     /// dropped, the goal's kept solutions stay.
     pub fn begin_tick(&mut self, goal: &Pose) {
         self.toward_goal = None;
+        self.last_escape = None;
         self.goal = Some(*goal);
     }
 }
@@ -207,14 +221,25 @@ impl SingularityHandler for LabSolution {
     ) -> Result<Joints, HandlerError> {
         let (d, dx, gains) = (input.d, input.dx, &input.gains.joint);
         let (goal, solutions) = (&self.goal, &mut self.solutions);
+        // `get_escape_torque`, with A⁻¹ Γ0 kept.
+        let escape = |goal: Option<&Joints>| {
+            let acceleration = escape_acceleration(d, dx, locks, gains, goal);
+            (d.a * acceleration, acceleration)
+        };
         let toward_goal = *self.toward_goal.get_or_insert_with(|| {
             match goal {
                 Some(goal) => goal_configuration_of(&d.q, goal, solutions),
                 None => goal_configuration(&d.kin, &d.q, dx),
             }
-            .map(|goal| get_escape_torque(d, dx, locks, gains, Some(&goal)))
+            .map(|goal| escape(Some(&goal)))
         });
-        Ok(toward_goal.unwrap_or_else(|| get_escape_torque(d, dx, locks, gains, None)))
+        let (gamma_0, acceleration) = toward_goal.unwrap_or_else(|| escape(None));
+        self.last_escape = Some(acceleration);
+        Ok(gamma_0)
+    }
+
+    fn escape_acceleration(&self) -> Option<Joints> {
+        self.last_escape
     }
 
     fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {

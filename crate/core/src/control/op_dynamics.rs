@@ -145,6 +145,14 @@ impl TaskInertia {
         Self { lambda_inv: d.lambda_inv(), escape: None }
     }
 
+    /// Takes `a_inv_gamma_0` as A⁻¹ Γ0 for `gamma_0` (a handler's `escape_acceleration`): J A⁻¹ Γ0 is then
+    /// J times it, without a solve (equal up to rounding).
+    pub fn know_escape(&mut self, d: &Dynamics, gamma_0: &Joints, a_inv_gamma_0: &Joints) {
+        if !self.escape.is_some_and(|(last, _)| last == *gamma_0) {
+            self.escape = Some((*gamma_0, j_mul(&d.j, a_inv_gamma_0)));
+        }
+    }
+
     /// J A⁻¹ Γ0, solved again only for a Γ0 other than the last one.
     fn j_a_inv(&mut self, d: &Dynamics, gamma_0: &Joints) -> Vector6<f64> {
         match self.escape {

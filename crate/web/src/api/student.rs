@@ -451,6 +451,12 @@ impl SingularityHandler for StudentHandler {
         Ok(gamma_0)
     }
 
+    /// The lab's own A⁻¹ Γ0 where Γ0 is the lab's own (no `getEscapeTorque`), so that the law runs as the
+    /// lab's does, bit for bit; none for the student's Γ0 (the law solves for it).
+    fn escape_acceleration(&self) -> Option<Joints> {
+        if self.code.escape.is_none() { self.own.escape_acceleration() } else { None }
+    }
+
     /// The student's `opDynamics` (its τ is the whole command), or the handout's switching law with the
     /// student's S and Γ0 (never the blend, whatever `singularityBlend` says).
     fn op_dynamics(&mut self, input: &TickInput<'_>, f_prime: &Vector6<f64>) -> Result<Joints, HandlerError> {
