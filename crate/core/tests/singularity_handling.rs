@@ -6,10 +6,11 @@
 mod common;
 
 use common::{Rng, dual_test};
-use nalgebra::{SVD, Vector6};
+use nalgebra::{SVD, UnitQuaternion, Vector3, Vector6};
+use puma_core::control::Pose;
 use puma_core::control::detection::Locks;
 use puma_core::control::gains::Gains;
-use puma_core::control::get_escape_torque::get_escape_torque;
+use puma_core::control::get_escape_torque::{GoalCache, get_escape_torque, goal_configuration_of};
 use puma_core::control::get_nonsingular_selection::get_nonsingular_selection;
 use puma_core::control::modes::Mode;
 use puma_core::control::orientation::orientation_error;
@@ -423,4 +424,39 @@ fn a_goal_inside_the_head_cylinder_brings_the_arm_to_rest_on_it() {
     assert!(largest_motion < 0.001, "still moving {:.2} mm over the last 2 s", largest_motion * 1e3);
     assert!(s.dq.amax() < 0.01, "joint rates {:?} at rest", s.dq);
     assert!(s.torque_ratio_peak <= 1.0, "peak torque ratio {:.2}", s.torque_ratio_peak);
+}
+
+/// `goal_configuration_of`'s cache keeps a goal's pulled point and R06 only off the waist axis: through one
+/// kept cache, a goal on the axis (whose point turns with q1) and goals off it give at every q exactly what
+/// a fresh cache gives, and the goal on the axis does give different configurations for different q1.
+#[dual_test]
+fn the_goal_cache_gives_what_a_fresh_one_gives_on_and_off_the_waist_axis() {
+    let mut rng = Rng::new(4242);
+    let mut kept = GoalCache::default();
+    let turn = UnitQuaternion::from_euler_angles(0.3, -0.2, 0.5);
+    for (k, position) in
+        [Vector3::new(0.0, 0.0, 0.5), Vector3::new(0.4, 0.1, 0.3), Vector3::new(0.02, -0.01, 0.6)]
+            .into_iter()
+            .enumerate()
+    {
+        let goal = Pose { position, orientation: turn };
+        let mut seen: Vec<Joints> = Vec::new();
+        for _ in 0..20 {
+            let q = rng.q();
+            let fresh = goal_configuration_of(&q, &goal, &mut GoalCache::default());
+            assert_eq!(goal_configuration_of(&q, &goal, &mut kept), fresh, "goal at {position:?} from {q:?}");
+            if let Some(found) = fresh
+                && !seen.contains(&found)
+            {
+                seen.push(found);
+            }
+        }
+        if k == 0 {
+            assert!(
+                seen.len() > 1,
+                "the goal on the waist axis gave {} configuration(s): the test checks nothing",
+                seen.len()
+            );
+        }
+    }
 }
