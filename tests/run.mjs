@@ -13,10 +13,10 @@ import path from 'node:path';
 import { run } from 'node:test';
 import { spec } from 'node:test/reporters';
 
-/** The files of each folder that take longest, slowest first (measured 2026-12-16); the rest take less. */
+/** The files of each folder that take longest, slowest first (measured 2026-12-17, the last line of a run); the rest take less. */
 const SLOWEST = {
   'tests/api': ['grading-marks', 'student-code', 'grade-cli', 'grading'],
-  'tests/e2e': ['panel', 'student-code', 'view', 'honest', 'grading', 'guided', 'review', 'stopped', 'keyboard', 'gizmo'],
+  'tests/e2e': ['panel', 'view', 'student-code', 'honest', 'grading', 'guided', 'stopped', 'review', 'keyboard', 'gizmo', 'layout'],
 };
 
 const [folderArg, ...named] = process.argv.slice(2);
