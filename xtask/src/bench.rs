@@ -1,5 +1,6 @@
 //! `cargo xtask bench`: the servo tick natively (criterion) and in wasm (Node), the real-time factor and
-//! the wasm/native ratio, and the integrator's energy drift. Figures, not pass/fail: the README quotes them.
+//! the wasm/native ratio, the frame budget, the integrator's energy drift, and the build and test times
+//! beside their targets. Figures, not pass/fail: the README quotes them.
 
 use crate::root;
 use crate::setup::{self, run};
@@ -42,7 +43,9 @@ pub fn command() -> Result<(), String> {
         })
         .collect::<Result<_, String>>()?;
 
+    let unchanged = std::time::Instant::now();
     crate::build::build()?;
+    let unchanged = unchanged.elapsed().as_secs_f64();
     // The shipped API module has no reference algorithms: the Node benchmark loads its own build with them.
     let pkg = crate::build::build_bench_module()?;
     println!("xtask: wasm ticks (Node, tests/bench/tick.mjs, the module in {})", pkg.display());
@@ -117,5 +120,65 @@ pub fn command() -> Result<(), String> {
     run(Command::new("cargo")
         .args(["run", "--quiet", "--release", "-p", "puma-core", "--example", "energy"])
         .env("PATH", setup::path_with_cargo_bin())
-        .current_dir(&root))
+        .current_dir(&root))?;
+
+    println!("\nxtask: builds and test runs (issue 16's targets)");
+    let edited = edited_build()?;
+    println!(
+        "| what | this machine [s] | target [s] |\n|---|---|---|\n\
+         | `cargo xtask build`, unchanged tree (what `serve` runs before its server starts) | {unchanged:.1} | \
+         page up ≤ 10 ({}) |\n\
+         | `cargo xtask build` after an edit of one Rust file of the core (every module rebuilt, wasm-bindgen \
+         and wasm-opt run again) | {edited:.1} | ≤ 60 ({}) |",
+        met(unchanged <= 10.0),
+        met(edited <= 60.0)
+    );
+    match std::fs::read_to_string(root.join(crate::test::LAST_RUN)) {
+        Ok(text) => {
+            let field = |key: &str| {
+                text.lines().find_map(|l| l.strip_prefix(key)?.strip_prefix(' ')).unwrap_or("?").to_string()
+            };
+            let finished: u64 = field("finished").parse().unwrap_or(0);
+            let now =
+                std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+            let seconds: f64 = field("seconds").parse().unwrap_or(f64::NAN);
+            println!(
+                "| the last `cargo xtask test` in this tree ({} passed, {} failed; {:.0} min ago) | {seconds:.0} | \
+                 warm ≤ 240 ({}), cold ≤ 720 on a fresh 2-core machine (a fresh clone's first run; CI runs \
+                 `.ci/run` so) |",
+                field("passed"),
+                field("failed"),
+                now.saturating_sub(finished) as f64 / 60.0,
+                met(seconds <= 240.0)
+            );
+        }
+        Err(_) => println!(
+            "| `cargo xtask test` | (no run recorded in {}) | warm ≤ 240, cold ≤ 720 |",
+            crate::test::LAST_RUN
+        ),
+    }
+    Ok(())
+}
+
+fn met(ok: bool) -> &'static str {
+    if ok { "met" } else { "not met" }
+}
+
+/// Times `cargo xtask build` after an edit of one Rust file of the core: the file's modification time set
+/// to now (cargo rebuilds the core and every module), and the module stamps and wasm-opt's cache removed,
+/// so that wasm-bindgen and wasm-opt run again as they would for a changed module (touching alone gives
+/// cargo the same bytes, which both would recognise).
+fn edited_build() -> Result<f64, String> {
+    let file = root().join("crate/core/src/lib.rs");
+    std::fs::File::options()
+        .append(true)
+        .open(&file)
+        .and_then(|f| f.set_modified(std::time::SystemTime::now()))
+        .map_err(|e| format!("{}: {e}", file.display()))?;
+    for cache in ["target/module-stamps", "target/wasm-opt-cache"] {
+        let _ = std::fs::remove_dir_all(root().join(cache));
+    }
+    let started = std::time::Instant::now();
+    crate::build::build()?;
+    Ok(started.elapsed().as_secs_f64())
 }

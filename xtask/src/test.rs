@@ -425,6 +425,22 @@ impl Installs {
     }
 }
 
+/// Where `cargo xtask test` records its last run, for `cargo xtask bench` to print beside the targets.
+pub const LAST_RUN: &str = "target/xtask-test/last-run.txt";
+
+/// Writes the run's end (Unix seconds), wall time and counts to `LAST_RUN` (best effort).
+fn record_run(seconds: f64, total: &Tally, failed_step: Option<&str>) {
+    let finished =
+        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let text = format!(
+        "finished {finished}\nseconds {seconds:.0}\npassed {}\nfailed {}\nstopped_at {}\n",
+        total.passed,
+        total.failed,
+        failed_step.unwrap_or("-")
+    );
+    let _ = std::fs::write(root().join(LAST_RUN), text);
+}
+
 /// Runs every check in order, each once what it needs is installed, and stops at the first failure.
 pub fn command() -> Result<(), String> {
     let started = Instant::now();
@@ -475,7 +491,9 @@ pub fn command() -> Result<(), String> {
     }
     installs.finish();
     let cpu = children_cpu_seconds().map_or_else(String::new, |cpu| format!(", CPU {cpu:.0} s"));
-    println!("\nxtask test: {:.0} s in all{cpu}", started.elapsed().as_secs_f64());
+    let seconds = started.elapsed().as_secs_f64();
+    println!("\nxtask test: {seconds:.0} s in all{cpu}");
+    record_run(seconds, &total, failed_step);
     if let Some(name) = failed_step {
         println!("xtask test: stopped at the first failure: {name}");
     }
