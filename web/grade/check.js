@@ -48,11 +48,11 @@ function failing(name, message) {
   };
 }
 
-/** The next message of `worker` within `limit` [ms]: its data, `{ type: 'failed' }` when the worker
- *  failed, or null when it did not answer in time. */
+/** The next message of `worker` within `limit` [ms] (null: no limit): its data, `{ type: 'failed' }`
+ *  when the worker failed, or null when it did not answer in time. */
 function answer(worker, limit) {
   return new Promise((resolve) => {
-    const timer = setTimeout(() => resolve(null), limit);
+    const timer = limit == null ? null : setTimeout(() => resolve(null), limit);
     worker.onmessage = ({ data }) => {
       clearTimeout(timer);
       resolve(data);
@@ -65,17 +65,27 @@ function answer(worker, limit) {
   });
 }
 
-/** A grading worker with `text` loaded: `{ worker, failure }`, the worker null and the reason in
- *  `failure` when the code did not load. */
-async function launch(text) {
+/** A grading worker told to load `text`: `{ worker, loaded }`, `loaded` its answer (no time limit yet:
+ *  `ready` applies it, from when the worker is needed, so that a spare loading beside a looping scenario
+ *  is not cut off for that scenario's time). */
+function launch(text) {
   const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   worker.postMessage({ type: 'load', text });
-  const loaded = await answer(worker, LOAD_LIMIT_MS);
-  if (loaded?.type === 'loaded') return { worker, failure: null };
+  return { worker, loaded: answer(worker, null) };
+}
+
+/** The launched worker once it has loaded the code within `LOAD_LIMIT_MS` from now: `{ worker, failure }`,
+ *  the worker null and the reason in `failure` when the code did not load. */
+async function ready({ worker, loaded }) {
+  let timer;
+  const limit = new Promise((resolve) => { timer = setTimeout(() => resolve(null), LOAD_LIMIT_MS); });
+  const answered = await Promise.race([loaded, limit]);
+  clearTimeout(timer);
+  if (answered?.type === 'loaded') return { worker, failure: null };
   worker.terminate();
   return {
     worker: null,
-    failure: loaded ? loaded.message : `your code did not finish loading within ${LOAD_LIMIT_MS / 1000} s (an endless loop at its top level?)`,
+    failure: answered ? answered.message : `your code did not finish loading within ${LOAD_LIMIT_MS / 1000} s (an endless loop at its top level?)`,
   };
 }
 
@@ -95,7 +105,7 @@ class Grader {
   async start() {
     const next = this.spare ?? launch(this.text);
     this.spare = this.keepSpare ? launch(this.text) : null;
-    const { worker, failure } = await next;
+    const { worker, failure } = await ready(next);
     this.worker = worker;
     return failure;
   }
@@ -122,7 +132,7 @@ class Grader {
   stop() {
     this.worker?.terminate();
     this.worker = null;
-    this.spare?.then(({ worker }) => worker?.terminate());
+    this.spare?.worker.terminate();
     this.spare = null;
   }
 }
