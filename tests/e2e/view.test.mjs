@@ -279,7 +279,13 @@ test('a paused view is not drawn again while nothing in it changes, stays on scr
 test('on a software rasteriser a moving arm is drawn at most 30 times a second while the lab steps in real time; setMaxDrawRate lifts the cap, a bad rate is refused', async () => {
   await withLab(suite.browser, suite.server.url, {}, async ({ page, errors }) => {
     const view = () => page.evaluate(() => ({ rate: window.labView.view.maxDrawRate, software: window.labView.view.renderScale < 1 }));
-    assert.deepEqual(await view(), { rate: 30, software: true }, 'SwiftShader is a software rasteriser: drawn at most 30 frames/s');
+    const { software } = await view();
+    // The browser tests run on SwiftShader (a software rasteriser); on a GPU the view is not capped.
+    if (!software) {
+      assert.equal((await view()).rate, 1000, 'a GPU draws every animation frame');
+      return;
+    }
+    assert.equal((await view()).rate, 30, 'a software rasteriser draws at most 30 frames/s');
     // One second of animation frames with the arm moving: what was drawn, what the cap left, simulated time.
     const second = () => page.evaluate(() => new Promise((done) => {
       window.lab.loadPreset('ready-all-three');
