@@ -67,8 +67,24 @@ export async function openLab(browser, url, { width = 1280, height = 800, scale 
   return { page, errors };
 }
 
-/** Waits for two animation frames, so that queued input and state changes are applied and drawn. */
-export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+/** Waits for two animation frames and a draw after them, so that queued input and state changes are
+ *  applied and drawn: on a software rasteriser the view draws at most 30 frames a second
+ *  (`view.maxDrawRate`), so two animation frames may pass undrawn (at most eight are waited for). */
+export const frames = (page) => page.evaluate(() => new Promise((resolve) => {
+  const draws = () => {
+    const counts = window.labView?.view?.renderCounts?.();
+    return counts ? counts.presented + counts.unchanged : null;
+  };
+  const start = draws();
+  let n = 0;
+  const step = () => {
+    n++;
+    const now = draws();
+    if (n >= 2 && (start === null || now === null || now > start || n >= 8)) resolve();
+    else requestAnimationFrame(step);
+  };
+  requestAnimationFrame(step);
+}));
 
 /** Runs `body({ page, errors })` on a freshly opened lab page and always closes the page afterwards, so
  *  that no page keeps rendering (SwiftShader shares the machine's two cores) into the next test. */

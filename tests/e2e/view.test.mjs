@@ -306,7 +306,7 @@ test('on a software rasteriser a moving arm is drawn at most 30 times a second w
     const seen = JSON.stringify(capped);
     assert.ok(capped.presented <= 30 * capped.seconds * 1.1 + 2, `at most 30 draws a second: ${seen}`);
     assert.ok(capped.presented >= 5, `the moving arm is still drawn: ${seen}`);
-    assert.ok(capped.simulated >= 0.5 * capped.seconds, `the lab steps in real time whatever is drawn: ${seen}`);
+    assert.ok(capped.simulated >= 0.8 * capped.seconds, `the lab steps in real time whatever is drawn: ${seen}`);
     // Uncapped, no frame is left undrawn.
     await page.evaluate(() => window.labView.view.setMaxDrawRate(1000));
     const uncapped = await second();

@@ -54,10 +54,12 @@ pub const SOFTWARE_MAX_DRAW_RATE: f64 = 30.0;
 /// The draw-rate cap that never skips an animation frame (and the highest `setMaxDrawRate` takes).
 pub const UNCAPPED_DRAW_RATE: f64 = 1000.0;
 
-/// The draw-rate cap's credit: each animation frame earns the draws its time allows (`rate` per second,
-/// at most one banked), a draw spends one, and a frame draws from 0.9 on. The average rate is then the
-/// cap whatever the animation frames' rate and jitter (at 60 Hz and a cap of 30 every other frame draws;
-/// at 40 Hz three frames in four), and a draw never waits more than a frame past its time.
+/// The draw-rate cap's credit: each animation frame earns the draws its time allows (`rate` per second),
+/// a frame draws from `THRESHOLD` on, and a frame drawn (presented, not one the canvas already showed)
+/// spends one. The credit is capped at one draw past the threshold, so the average rate is the cap
+/// whatever the animation frames' rate and jitter (at 60 Hz and a cap of 30 every other frame draws, at
+/// 40 Hz three frames in four, at 144 Hz one in 4.8), and after an idle spell at most two frames in a row
+/// draw before it settles.
 #[derive(Clone, Copy, Debug)]
 struct DrawPacer {
     credit: f64,
@@ -65,17 +67,18 @@ struct DrawPacer {
 }
 
 impl DrawPacer {
-    const NEW: Self = Self { credit: 1.0, last_frame: f64::NEG_INFINITY };
+    const THRESHOLD: f64 = 0.9;
+    const NEW: Self = Self { credit: 1.0 + Self::THRESHOLD, last_frame: f64::NEG_INFINITY };
 
-    /// Whether the frame at `now` [ms] is due to draw at `rate` frames/s at most.
+    /// Whether the frame at `now` [ms] is due to draw at `rate` frames/s at most (always, uncapped).
     fn due(&mut self, now: f64, rate: f64) -> bool {
         let earned = (now - self.last_frame).max(0.0) * rate / 1000.0;
         self.last_frame = now;
-        self.credit = (self.credit + earned).min(1.0);
-        self.credit >= 0.9
+        self.credit = (self.credit + earned).min(1.0 + Self::THRESHOLD);
+        rate >= UNCAPPED_DRAW_RATE || self.credit >= Self::THRESHOLD
     }
 
-    /// A frame was drawn.
+    /// A frame was drawn and presented.
     fn drew(&mut self) {
         self.credit -= 1.0;
     }
@@ -401,8 +404,9 @@ impl View {
         self.scene.build_with(&kin, &overlays);
         let t_scene = now();
         let drew = if self.pacer.due(t_start, self.max_draw_rate) {
+            let presented = self.renderer.presented;
             let drew = self.draw();
-            if drew {
+            if self.renderer.presented > presented {
                 self.pacer.drew();
             }
             drew
