@@ -56,6 +56,12 @@ async function workerMain() {
   const { file, seed, random, task } = workerData;
   try {
     const lab = await loadLab();
+    // The import probe's time limit starts here, when the grader says go: loading the lab is the
+    // machine's part, not the code's.
+    if (task === 'import') {
+      parentPort.postMessage({ labLoaded: true });
+      await new Promise((go) => parentPort.once('message', go));
+    }
     const code = file ? await importStudent(file) : null;
     if (task === 'import') {
       parentPort.postMessage({ imported: code ? Object.keys(code) : [] });
@@ -172,7 +178,14 @@ async function gradeAll(options, names, descriptions) {
   const data = { file: options.own ? null : path.resolve(options.file), seed: options.seed, random: options.random };
   // First the import alone: a module that fails there fails every scenario for that reason.
   const probe = start({ ...data, task: 'import' });
-  const imported = await within(probe, options.timeout);
+  // First the lab's own module (the machine's time, with the grade workers' allowance), then the code's
+  // import within the timeout.
+  let imported = await within(probe, Math.max(options.timeout, WORKER_START_SECONDS));
+  if (imported.labLoaded) {
+    const answer = next(probe.worker, options.timeout);
+    probe.worker.postMessage('go');
+    imported = await answer;
+  }
   probe.worker.terminate();
   let failure = null;
   if (imported.timedOut) failure = `importing the module did not finish within ${options.timeout} s`;
@@ -191,7 +204,8 @@ async function gradeAll(options, names, descriptions) {
       spare = keepSpare ? start({ ...data, task: 'grade' }) : null;
       const ready = await within(current, Math.max(options.timeout, WORKER_START_SECONDS));
       if (!ready.ready) {
-        scenarios.push(failing(name, descriptions[name], ready.failed ?? 'the grading worker did not start'));
+        const limit = Math.max(options.timeout, WORKER_START_SECONDS);
+        scenarios.push(failing(name, descriptions[name], ready.failed ?? `the grading worker did not start within ${limit} s`));
         current.worker.terminate();
         current = null;
         continue;
