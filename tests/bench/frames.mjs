@@ -173,7 +173,7 @@ try {
   const code = await studentCode(page);
   await page.close();
   const line = (x) => `median ${x.drawn.medianMs.toFixed(2)} ms, p95 ${x.drawn.p95Ms.toFixed(2)} ms over the frames that drew (every frame ${x.medianMs.toFixed(2)} / ${x.p95Ms.toFixed(2)}), ${x.realTime.toFixed(2)}× real time`;
-  console.log(`  with student code every tick (tests/api/students/reference.mjs, the approach across the wrist lock, no target): ${line(code.student)}; the lab's own on the same page ${line(code.own)}; the tick in Chromium ${code.tick.studentUs.toFixed(1)} µs against ${code.tick.ownUs.toFixed(1)} µs (${(code.tick.studentUs * 16.7 / 1000).toFixed(2)} ms per 60 Hz frame of 1 kHz ticks)`);
+  console.log(`  with student code every tick (tests/api/students/reference.mjs set through lab.setStudentCode, not the editor's Run, so without the code-insight panel's updates; the approach across the wrist lock, no target): ${line(code.student)}; the lab's own on the same page ${line(code.own)}; the tick in Chromium ${code.tick.studentUs.toFixed(1)} µs against ${code.tick.ownUs.toFixed(1)} µs (${(code.tick.studentUs * 16.7 / 1000).toFixed(2)} ms per 60 Hz frame of 1 kHz ticks)`);
   console.log(JSON.stringify({ ...med, target: TARGET, firstFrameMs: median(first), runs, browserWork: work, studentCode: code }));
 } finally {
   await browser.close();

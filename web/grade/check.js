@@ -23,7 +23,8 @@ const state = { report: null, codeText: null, studentCode: null, timedOut: new S
 window.labGrade = {
   report: () => state.report,
   lastRunMs: () => state.ms,
-  setScenarioLimit: (ms) => { SCENARIO_LIMIT_MS = Math.max(100, Number(ms) || 5000); },
+  // 100 ms to 2³¹ − 1 ms (setTimeout takes a longer delay as 0).
+  setScenarioLimit: (ms) => { SCENARIO_LIMIT_MS = Math.min(2 ** 31 - 1, Math.max(100, Number(ms) || 5000)); },
 };
 
 function element(tag, attributes = {}, ...children) {

@@ -43,6 +43,8 @@ pub fn command() -> Result<(), String> {
         })
         .collect::<Result<_, String>>()?;
 
+    // Built once (whatever changed since the last build), then timed on the unchanged tree.
+    crate::build::build()?;
     let unchanged = std::time::Instant::now();
     crate::build::build()?;
     let unchanged = unchanged.elapsed().as_secs_f64();
@@ -142,14 +144,24 @@ pub fn command() -> Result<(), String> {
             let now =
                 std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
             let seconds: f64 = field("seconds").parse().unwrap_or(f64::NAN);
+            let stopped = field("stopped_at");
+            // A run that stopped at a failure says nothing about the time of a whole run.
+            let verdict = if stopped == "-" && field("failed") == "0" {
+                met(seconds <= 240.0).to_string()
+            } else {
+                format!("incomplete: it stopped at {stopped}")
+            };
             println!(
-                "| the last `cargo xtask test` in this tree ({} passed, {} failed; {:.0} min ago) | {seconds:.0} | \
-                 warm ≤ 240 ({}), cold ≤ 720 on a fresh 2-core machine (a fresh clone's first run; CI runs \
-                 `.ci/run` so) |",
+                "| the last `cargo xtask test` in this tree ({} passed, {} failed; {:.0} min ago; warm if it \
+                 compiled little, cold for a fresh clone's first run) | {seconds:.0} | warm ≤ 240 ({verdict}), \
+                 cold ≤ 720 on a fresh 2-core machine (CI runs `.ci/run` on one) |",
                 field("passed"),
                 field("failed"),
                 now.saturating_sub(finished) as f64 / 60.0,
-                met(seconds <= 240.0)
+            );
+            println!(
+                "(the edit above set crate/core/src/lib.rs's modification time: the next `cargo xtask test` \
+                 recompiles the core's tests, so it is not a warm run)"
             );
         }
         Err(_) => println!(
