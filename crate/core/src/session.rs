@@ -59,6 +59,51 @@ pub enum Command {
     Compare(Option<bool>),
 }
 
+/// The draw rate [frames/s] at and above which `DrawPacer` draws every animation frame.
+pub const UNCAPPED_DRAW_RATE: f64 = 1000.0;
+
+/// Paces drawing to at most `rate` frames a second while the page's frame loop runs every animation
+/// frame (the page caps it on a software rasteriser). A credit: each animation frame earns the draws its
+/// time allows, a frame draws from `THRESHOLD` on, and a frame drawn and presented spends one. The credit
+/// is capped at one draw past the threshold, so the average rate is the cap whatever the animation
+/// frames' rate and jitter (at 60 Hz and a cap of 30 every other frame draws, at 40 Hz three frames in
+/// four, at 144 Hz one in 4.8), and after an idle spell at most two frames in a row draw before it
+/// settles.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawPacer {
+    credit: f64,
+    last_frame: f64,
+}
+
+impl Default for DrawPacer {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl DrawPacer {
+    const THRESHOLD: f64 = 0.9;
+
+    /// A pacer whose first frame draws.
+    pub const fn new() -> Self {
+        Self { credit: 1.0 + Self::THRESHOLD, last_frame: f64::NEG_INFINITY }
+    }
+
+    /// Whether the animation frame at `now` [ms] is due to draw at `rate` frames/s at most (always at
+    /// `UNCAPPED_DRAW_RATE` and above).
+    pub fn due(&mut self, now: f64, rate: f64) -> bool {
+        let earned = (now - self.last_frame).max(0.0) * rate / 1000.0;
+        self.last_frame = now;
+        self.credit = (self.credit + earned).min(1.0 + Self::THRESHOLD);
+        rate >= UNCAPPED_DRAW_RATE || self.credit >= Self::THRESHOLD
+    }
+
+    /// A frame was drawn and presented.
+    pub fn drew(&mut self) {
+        self.credit -= 1.0;
+    }
+}
+
 /// Real time to simulated time: pause, speed, the time owed below one tick and the real-time factor.
 #[derive(Clone, Debug)]
 pub struct Clock {

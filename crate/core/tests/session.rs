@@ -1,13 +1,13 @@
 //! Pins the page's session: the clock (speed, pause, single steps, the 0.1 s catch-up cap, the real-time
 //! factor), the reset counter (every kind of reset, including one at the same time value, which guessing
 //! from time going back misses), the trail and the history cleared on a reset, and the A/B comparison
-//! following A.
+//! following A; and the draw pacer's average rate at any animation-frame rate.
 
 mod common;
 
-use common::dual_test;
+use common::{Rng, dual_test};
 use puma_core::control::modes::Mode;
-use puma_core::session::{Command, MAX_FRAME_TIME, TRAIL_LENGTH};
+use puma_core::session::{Command, DrawPacer, MAX_FRAME_TIME, TRAIL_LENGTH, UNCAPPED_DRAW_RATE};
 use puma_core::{Lab, Session, Settings, Vec3};
 
 fn session() -> Session {
@@ -211,4 +211,60 @@ fn the_laws_run_since_the_last_reset_are_kept_for_the_peak() {
     assert!(laws.no_handling && !laws.mixed(), "{laws:?}");
     s.reset_outside();
     assert!(s.laws_run().none(), "a reset from outside clears them too");
+}
+
+/// The times [ms] of the frames that drew, for a pacer capped at `rate` over `seconds` of animation
+/// frames at `fps` with `jitter` (a fraction of the frame interval, uniform).
+fn paced(fps: f64, jitter: f64, rate: f64, seconds: f64) -> Vec<f64> {
+    let mut rng = Rng::new(7);
+    let mut pacer = DrawPacer::new();
+    let (mut t, mut drawn) = (0.0, Vec::new());
+    while t < seconds * 1000.0 {
+        t += 1000.0 / fps * (1.0 + rng.range(-jitter, jitter));
+        if pacer.due(t, rate) {
+            pacer.drew();
+            drawn.push(t);
+        }
+    }
+    drawn
+}
+
+#[dual_test]
+fn the_draw_pacer_keeps_the_average_at_the_cap_at_any_frame_rate() {
+    let cases =
+        [(35.0, 0.0), (40.0, 0.0), (50.0, 0.0), (60.0, 0.0), (60.0, 0.1), (100.0, 0.0), (144.0, 0.05)];
+    for (fps, jitter) in cases {
+        let drawn = paced(fps, jitter, 30.0, 20.0);
+        let per_second = drawn.len() as f64 / 20.0;
+        assert!((per_second - 30.0).abs() < 0.3, "{fps} Hz ± {jitter}: {per_second} draws/s, cap 30");
+        // No burst either: at most the cap's 15 draws in any half second, and two the credit may bank.
+        let most = (0..drawn.len()).map(|i| drawn[i..].iter().take_while(|&&t| t < drawn[i] + 500.0).count());
+        let most = most.max().unwrap_or(0);
+        assert!(most <= 17, "{fps} Hz ± {jitter}: {most} draws in half a second at a cap of 30");
+    }
+    // Below the cap every frame draws.
+    let per_second = paced(20.0, 0.0, 30.0, 20.0).len() as f64 / 20.0;
+    assert!((per_second - 20.0).abs() < 0.1, "20 Hz under a cap of 30: {per_second} draws/s");
+}
+
+#[dual_test]
+fn an_uncapped_pacer_draws_every_frame_and_the_first_frame_always_draws() {
+    let mut pacer = DrawPacer::new();
+    for k in 0..1000 {
+        // 0.1 ms apart: far above 1000 frames/s.
+        assert!(pacer.due(f64::from(k) * 0.1, UNCAPPED_DRAW_RATE), "frame {k} paced at the uncapped rate");
+        pacer.drew();
+    }
+    let mut pacer = DrawPacer::new();
+    assert!(pacer.due(12_345.0, 1.0), "the first frame draws, whatever the cap");
+    pacer.drew();
+    // After an idle spell (the start) the credit holds one more draw, then nothing until it is earned.
+    assert!(pacer.due(12_350.0, 1.0), "the banked draw");
+    pacer.drew();
+    assert!(!pacer.due(12_355.0, 1.0), "10 ms after the first, at a cap of 1 frame/s, nothing is due");
+    assert!(pacer.due(13_355.0, 1.0), "a second later it is");
+    // A frame that was not presented (the canvas showed it already) spends nothing: the next is due.
+    let mut pacer = DrawPacer::new();
+    assert!(pacer.due(0.0, 30.0));
+    assert!(pacer.due(16.7, 30.0), "no draw was spent, so the next frame is due too");
 }

@@ -15,7 +15,7 @@ use puma_core::math::{Joints, Vec3};
 use puma_core::model::kinematics::Kinematics;
 use puma_core::model::workspace::reachable;
 use puma_core::scene::{GizmoView, Overlays, Scene};
-use puma_core::session::{Command, Session};
+use puma_core::session::{Command, DrawPacer, Session};
 use puma_core::settings::Settings;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -52,37 +52,7 @@ pub const SOFTWARE_RENDER_SCALE: f64 = 0.75;
 pub const SOFTWARE_MAX_DRAW_RATE: f64 = 30.0;
 
 /// The draw-rate cap that never skips an animation frame (and the highest `setMaxDrawRate` takes).
-pub const UNCAPPED_DRAW_RATE: f64 = 1000.0;
-
-/// The draw-rate cap's credit: each animation frame earns the draws its time allows (`rate` per second),
-/// a frame draws from `THRESHOLD` on, and a frame drawn (presented, not one the canvas already showed)
-/// spends one. The credit is capped at one draw past the threshold, so the average rate is the cap
-/// whatever the animation frames' rate and jitter (at 60 Hz and a cap of 30 every other frame draws, at
-/// 40 Hz three frames in four, at 144 Hz one in 4.8), and after an idle spell at most two frames in a row
-/// draw before it settles.
-#[derive(Clone, Copy, Debug)]
-struct DrawPacer {
-    credit: f64,
-    last_frame: f64,
-}
-
-impl DrawPacer {
-    const THRESHOLD: f64 = 0.9;
-    const NEW: Self = Self { credit: 1.0 + Self::THRESHOLD, last_frame: f64::NEG_INFINITY };
-
-    /// Whether the frame at `now` [ms] is due to draw at `rate` frames/s at most (always, uncapped).
-    fn due(&mut self, now: f64, rate: f64) -> bool {
-        let earned = (now - self.last_frame).max(0.0) * rate / 1000.0;
-        self.last_frame = now;
-        self.credit = (self.credit + earned).min(1.0 + Self::THRESHOLD);
-        rate >= UNCAPPED_DRAW_RATE || self.credit >= Self::THRESHOLD
-    }
-
-    /// A frame was drawn and presented.
-    fn drew(&mut self) {
-        self.credit -= 1.0;
-    }
-}
+pub const UNCAPPED_DRAW_RATE: f64 = puma_core::session::UNCAPPED_DRAW_RATE;
 
 #[wasm_bindgen]
 extern "C" {
@@ -192,7 +162,7 @@ pub async fn start(canvas: HtmlCanvasElement) -> Result<View, JsValue> {
         size,
         render_scale,
         max_draw_rate,
-        pacer: DrawPacer::NEW,
+        pacer: DrawPacer::new(),
         paced: 0,
         hash: None,
         hash_seen: None,
