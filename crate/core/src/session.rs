@@ -59,7 +59,7 @@ pub enum Command {
     Compare(Option<bool>),
 }
 
-/// The draw rate [frames/s] at and above which `DrawPacer` draws every animation frame.
+/// The draw rate \[frames/s\] at and above which `DrawPacer` draws every animation frame.
 pub const UNCAPPED_DRAW_RATE: f64 = 1000.0;
 
 /// Paces drawing to at most `rate` frames a second while the page's frame loop runs every animation
@@ -89,7 +89,7 @@ impl DrawPacer {
         Self { credit: 1.0 + Self::THRESHOLD, last_frame: f64::NEG_INFINITY }
     }
 
-    /// Whether the animation frame at `now` [ms] is due to draw at `rate` frames/s at most (always at
+    /// Whether the animation frame at `now` \[ms\] is due to draw at `rate` frames/s at most (always at
     /// `UNCAPPED_DRAW_RATE` and above).
     pub fn due(&mut self, now: f64, rate: f64) -> bool {
         let earned = (now - self.last_frame).max(0.0) * rate / 1000.0;
