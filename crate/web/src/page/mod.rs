@@ -46,9 +46,10 @@ pub const SOFTWARE_RENDER_SCALE: f64 = 0.75;
 
 /// Frames drawn per second at most on a software rasteriser. There a drawn frame costs the CPU the
 /// simulation and the browser share: the rasteriser's threads, the compositor reading the WebGL canvas
-/// back, and the main thread waiting for it. Headless on two cores, a page with the arm moving kept 1.4
-/// cores busy at 60 frames/s, about 0.95 at 30. The simulation, the panel and the input still run every
-/// animation frame; only the drawing is paced. GPUs draw every animation frame (`UNCAPPED_DRAW_RATE`).
+/// back, and the main thread waiting for it. Headless on two cores, a page with the arm moving kept 1.54
+/// cores busy drawing every frame (about 60 a second) and 1.23 at 30, and a script's round trip to the
+/// page took 27 ms instead of 7. The simulation, the panel and the input still run every animation frame;
+/// only the drawing is paced. GPUs draw every animation frame (`UNCAPPED_DRAW_RATE`).
 pub const SOFTWARE_MAX_DRAW_RATE: f64 = 30.0;
 
 /// The draw-rate cap that never skips an animation frame (and the highest `setMaxDrawRate` takes).
