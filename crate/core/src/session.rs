@@ -94,8 +94,12 @@ impl DrawPacer {
     pub fn due(&mut self, now: f64, rate: f64) -> bool {
         let earned = (now - self.last_frame).max(0.0) * rate / 1000.0;
         self.last_frame = now;
-        self.credit = (self.credit + earned).min(1.0 + Self::THRESHOLD);
-        rate >= UNCAPPED_DRAW_RATE || self.credit >= Self::THRESHOLD
+        // Uncapped, the credit stays full (frames closer than a millisecond cannot drive it below zero
+        // for a lower cap set later); capped, a frame draws only from the threshold on, so it never
+        // falls below the threshold less one.
+        let full = 1.0 + Self::THRESHOLD;
+        self.credit = if rate >= UNCAPPED_DRAW_RATE { full } else { (self.credit + earned).min(full) };
+        self.credit >= Self::THRESHOLD
     }
 
     /// A frame was drawn and presented.

@@ -263,6 +263,16 @@ fn an_uncapped_pacer_draws_every_frame_and_the_first_frame_always_draws() {
     pacer.drew();
     assert!(!pacer.due(12_355.0, 1.0), "10 ms after the first, at a cap of 1 frame/s, nothing is due");
     assert!(pacer.due(13_355.0, 1.0), "a second later it is");
+    // Frames far faster than 1000 a second, uncapped, leave nothing owed when a cap is set later.
+    let mut pacer = DrawPacer::new();
+    for k in 0..1000 {
+        assert!(pacer.due(f64::from(k) * 0.01, UNCAPPED_DRAW_RATE));
+        pacer.drew();
+    }
+    assert!(
+        pacer.due(10.0 + 1000.0 / 30.0, 30.0),
+        "a cap set after uncapped frames draws within its interval"
+    );
     // A frame that was not presented (the canvas showed it already) spends nothing: the next is due.
     let mut pacer = DrawPacer::new();
     assert!(pacer.due(0.0, 30.0));
