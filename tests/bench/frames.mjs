@@ -63,15 +63,16 @@ async function studentCode(page) {
   const source = fs.readFileSync(path.join(root, 'tests/api/students/reference.mjs'), 'utf8');
   await page.evaluate(() => window.lab.loadPreset('approach-across-wrist'));
   const own = await steady(page, 4500);
+  // The module imported once, kept on the page for the tick's timing below.
   await page.evaluate(async (src) => {
     const url = URL.createObjectURL(new Blob([src], { type: 'text/javascript' }));
-    window.lab.setStudentCode({ ...(await import(url)) });
+    window.benchStudentCode = { ...(await import(url)) };
+    window.lab.setStudentCode(window.benchStudentCode);
     window.lab.loadPreset('approach-across-wrist');
   }, source);
   const student = await steady(page, 4500);
-  const tick = await page.evaluate(async (src) => {
-    const url = URL.createObjectURL(new Blob([src], { type: 'text/javascript' }));
-    const code = { ...(await import(url)) };
+  const tick = await page.evaluate(() => {
+    const code = window.benchStudentCode;
     const Lab = window.lab.constructor;
     const time = (c) => {
       let best = Infinity;
@@ -87,7 +88,7 @@ async function studentCode(page) {
       return best * 1000;
     };
     return { ownUs: time(null), studentUs: time(code) };
-  }, source);
+  });
   return { own, student, tick };
 }
 

@@ -78,7 +78,7 @@ pub fn command() -> Result<(), String> {
     for (i, mode) in MODES.iter().enumerate() {
         let (n, n_ref, w, w_ref) = (native[2 * i], native[2 * i + 1], wasm[2 * i], wasm[2 * i + 1]);
         let target = match WASM_TARGETS.iter().find(|(m, _)| m == mode) {
-            Some((_, target)) => format!("≤ {target:.0} ({})", if w <= *target { "met" } else { "not met" }),
+            Some((_, target)) => format!("≤ {target:.0} ({})", met(w <= *target)),
             None => "—".to_string(),
         };
         println!(
@@ -141,8 +141,7 @@ pub fn command() -> Result<(), String> {
                 text.lines().find_map(|l| l.strip_prefix(key)?.strip_prefix(' ')).unwrap_or("?").to_string()
             };
             let finished: u64 = field("finished").parse().unwrap_or(0);
-            let now =
-                std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+            let now = crate::test::unix_seconds();
             let seconds: f64 = field("seconds").parse().unwrap_or(f64::NAN);
             let stopped = field("stopped_at");
             // A run that stopped at a failure says nothing about the time of a whole run.

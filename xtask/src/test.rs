@@ -428,10 +428,14 @@ impl Installs {
 /// Where `cargo xtask test` records its last run, for `cargo xtask bench` to print beside the targets.
 pub const LAST_RUN: &str = "target/xtask-test/last-run.txt";
 
+/// Seconds since the Unix epoch (0 if the clock is before it).
+pub fn unix_seconds() -> u64 {
+    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs())
+}
+
 /// Writes the run's end (Unix seconds), wall time and counts to `LAST_RUN` (best effort).
 fn record_run(seconds: f64, total: &Tally, failed_step: Option<&str>) {
-    let finished =
-        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let finished = unix_seconds();
     let text = format!(
         "finished {finished}\nseconds {seconds:.0}\npassed {}\nfailed {}\nstopped_at {}\n",
         total.passed,

@@ -15,7 +15,7 @@ use puma_core::math::{Joints, Vec3};
 use puma_core::model::kinematics::Kinematics;
 use puma_core::model::workspace::reachable;
 use puma_core::scene::{GizmoView, Overlays, Scene};
-use puma_core::session::{Command, DrawPacer, Session};
+use puma_core::session::{Command, DrawPacer, Session, UNCAPPED_DRAW_RATE};
 use puma_core::settings::Settings;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -51,9 +51,6 @@ pub const SOFTWARE_RENDER_SCALE: f64 = 0.75;
 /// page took 27 ms instead of 7. The simulation, the panel and the input still run every animation frame;
 /// only the drawing is paced. GPUs draw every animation frame (`UNCAPPED_DRAW_RATE`).
 pub const SOFTWARE_MAX_DRAW_RATE: f64 = 30.0;
-
-/// The draw-rate cap that never skips an animation frame (and the highest `setMaxDrawRate` takes).
-pub const UNCAPPED_DRAW_RATE: f64 = puma_core::session::UNCAPPED_DRAW_RATE;
 
 #[wasm_bindgen]
 extern "C" {
